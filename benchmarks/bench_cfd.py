@@ -37,8 +37,8 @@ def study(dirs: list[str]) -> None:
         rows.append((d, s))
     ref = rows[-1][1]["section_speeds_m_s"]
     print("| run | mesh | cells | iterations | s/iteration | solve (min) | mesh (s) | export (s) | peak MB/rank | "
-          "tip speed (m/s) | " + " | ".join(f"y {float(y):+.1f}" for y in ref) + " | max dev. from last |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|" + "---:|" * len(ref) + "---:|")
+          "tip speed (m/s) | on the grid | " + " | ".join(f"y {float(y):+.1f}" for y in ref) + " | max dev. from last |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|" + "---:|" * len(ref) + "---:|")
     for d, s in rows:
         sec = s["section_speeds_m_s"]
         dev = max(abs(sec[y] - ref[y]) / ref[y] for y in ref)
@@ -47,6 +47,7 @@ def study(dirs: list[str]) -> None:
               f"{s['solve']['seconds_per_iteration']:.2f} | {s['solve']['seconds'] / 60:.1f} | "
               f"{s['mesh_info']['seconds']:.0f} | {sum(s['export']['seconds'].values()):.0f} | "
               f"{'-' if mem is None else f'{mem:.0f}'} | {s['characteristic_speed_m_s']['monitor_tip_zone']:.1f} | "
+              f"{s['characteristic_speed_m_s']['grid_tip_zone']:.1f} | "
               + " | ".join(f"{sec[y]:.1f}" for y in ref) + f" | {dev:.1%} |")
 
 

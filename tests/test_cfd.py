@@ -12,7 +12,7 @@ import shutil
 import numpy as np
 import pytest
 
-from vortexfiber import cfd, geometry, scene
+from vortexfiber import cfd, field, geometry, scene
 from vortexfiber.cfd import case as vf_case
 from vortexfiber.cfd import export, foam, pipeline
 
@@ -120,6 +120,48 @@ def test_compact_round_trip(tmp_path):
     from vortexfiber.field import read_vtk
 
     assert np.allclose(read_vtk(tmp_path / "f.vtk").extra["k"], g.extra["k"])
+
+
+def test_export_samples_the_cells_not_the_wall_points(tmp_path):
+    """Two hexahedra in a row (as foamToVTK writes them: point and cell arrays). The points are zero
+    on the no-slip wall; cell sampling gives every grid point its cell's value, point sampling
+    interpolates down to the wall (the thinning of a wall jet)."""
+    import meshio
+
+    x = np.array([0.0, 1.0, 2.0]) * 1e-3
+    P = np.array([[xi, y, z] for z in (0.0, 1e-3) for y in (0.0, 1e-3) for xi in x])   # x fastest
+
+    def pid(i, j, k):
+        return i + 3 * (j + 2 * k)
+
+    hexes = np.array([[pid(i, 0, 0), pid(i + 1, 0, 0), pid(i + 1, 1, 0), pid(i, 1, 0),
+                       pid(i, 0, 1), pid(i + 1, 0, 1), pid(i + 1, 1, 1), pid(i, 1, 1)] for i in (0, 1)])
+    pu = np.zeros((len(P), 3))
+    pu[P[:, 0] == 1e-3, 0] = 10.0                 # the middle points; the end faces x = 0, 2 mm are walls
+    cu = np.array([[30.0, 0.0, 0.0], [50.0, 1.0, 0.0]])
+    pk = np.full(len(P), 2.0)
+    m = meshio.Mesh(P, [("hexahedron", hexes)],
+                    point_data={"UMean": pu, "kMean": pk, "epsilonMean": pk * 10},
+                    cell_data={"UMean": [cu], "kMean": [np.array([3.0, 4.0])], "epsilonMean": [np.array([5.0, 6.0])]})
+    vtu = tmp_path / "internal.vtu"
+    meshio.write(vtu, m)
+    src = export.read_source(vtu)
+    h = 0.25e-3
+    box = (0.0, 2e-3, 0.0, 1e-3, 0.0, 1e-3)
+    gc = field.resample(src, h, box, density=1.2, viscosity=1.8e-5, sampling="cell")
+    gp = field.resample(src, h, box, density=1.2, viscosity=1.8e-5, sampling="point")
+    assert gc.meta["sampling"] == "cell" and gp.meta["sampling"] == "point"
+    xs = gc.axes()[0]
+    inner = (xs > 0) & (xs < 1e-3)
+    assert np.all(gc.velocity[inner, :, :, 0] == 30.0) and np.all(gc.extra["k"][inner] == 3.0)
+    right = (xs > 1e-3) & (xs < 2e-3)
+    assert np.all(gc.velocity[right, :, :, 1] == 1.0) and np.all(gc.extra["epsilon"][right] == 6.0)
+    # point sampling: linear from 0 on the wall to 10 in the middle
+    np.testing.assert_allclose(gp.velocity[:, 0, 0, 0], 10.0 * (1 - np.abs(xs - 1e-3) / 1e-3), atol=1e-12)
+    with pytest.raises(ValueError, match="sampling"):
+        field.resample(src, h, box, sampling="nearest")
+    with pytest.raises(ValueError, match="cell values"):
+        field.resample(field.Source(P, pu, tets=src.tets), h, box, sampling="cell")
 
 
 def test_shipped_field_is_cfd_at_the_seed_speed():

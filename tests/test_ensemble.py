@@ -17,7 +17,8 @@ def test_two_conditions_three_realisations(tmp_path, capsys):
     assert cli.main(["sweep", "--conditions", "AB", "--realisations", "3", "--duration", "2e-5", "--out", str(out),
                      "--jobs", "2"]) == 0
     printed = capsys.readouterr().out
-    assert sorted(p.name for p in out.iterdir()) == ["A", "B", "conditions_z.png", "ensemble_z.png", "sweep.json"]
+    assert sorted(p.name for p in out.iterdir()) == ["A", "B", "conditions_z.png", "ensemble_cycles.png", "ensemble_z.png",
+                                                     "sweep.json"]
     assert sorted(p.name for p in (out / "A").iterdir()) == ["r00", "r01", "r02"]
     assert (out / "ensemble_z.png").stat().st_size > 10_000
     doc = json.loads((out / "sweep.json").read_text())

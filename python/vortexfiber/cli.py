@@ -114,6 +114,9 @@ def main(argv: list[str] | None = None) -> int:
     p_sweep.add_argument("--delta", type=_positive_float, default=None,
                          help="size of the perturbation (default 1e-5 deg for bow, 1e-9 m for beads)")
     p_sweep.add_argument("--seed", type=_whole_number_at_least_0, default=0, help="random seed (beads, bootstrap)")
+    p_sweep.add_argument("--cfd-dir", default=None, metavar="DIR",
+                         help="with --field cfd: the CFD folders are DIR/cfd-<condition> (default ./cfd-<condition>; "
+                              "the shipped field of B is used where it applies)")
     for p in (p_demo, p_scene, p_sweep):
         p.add_argument("--field", type=_field, default=None if p is not p_sweep else "surrogate",
                        metavar="cfd|surrogate|FILE",
@@ -197,6 +200,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         extra = {} if args.duration is None else {"duration": args.duration}
         extra.update(realisations=args.realisations, perturbation=args.perturbation, delta=args.delta,
                      seed=args.seed, field_source=args.field)
+        if args.cfd_dir is not None:
+            extra["cfd_root"] = args.cfd_dir
         try:
             check_sweep(args.out, args.conditions, args.jobs, args.force, **extra)
         except (ValueError, FileExistsError) as e:

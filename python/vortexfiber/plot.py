@@ -182,3 +182,42 @@ def ensemble_bands(ensembles: Mapping[str, Sequence[object]], path, quantiles: t
         ax.legend(fontsize=7, loc="lower left", ncol=2)
     axes[-1, 0].set_xlabel("t (ms)")
     return _save(fig, path)
+
+
+def ensemble_cycles(ensembles: Mapping[str, Sequence[object]], path, confidence: float = 0.95) -> pathlib.Path:
+    """Wrap angle and z amplitude per twist cycle over the realisations of each condition (seed
+    Fig. 19, 21, 23 with ensemble intervals): the mean of cycle k over the realisations that have
+    a k-th cycle, with its ``confidence`` t interval; the count of realisations above each point."""
+    from .stats import t_interval
+
+    names = list(ensembles)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.8))
+    width = 0.8 / max(len(names), 1)
+    for j, name in enumerate(names):
+        for ax, key, scale in ((ax1, "wrap_angle", 1.0), (ax2, "amplitude", MM)):
+            per = {}
+            for r in ensembles[name]:
+                for k, v in enumerate(np.asarray(r.cycles[key], float)[:r.n_cycles], start=1):
+                    per.setdefault(k, []).append(v * scale)
+            ks = sorted(per)
+            if not ks:
+                continue
+            m = np.array([np.mean(per[k]) for k in ks])
+            iv = np.array([t_interval(per[k], confidence) for k in ks], float)
+            x = np.array(ks) - 0.4 + width * (j + 0.5)
+            ax.errorbar(x, m, yerr=np.abs(iv.T - m), fmt="o", ms=3, color=f"C{j}", capsize=2,
+                        label=name if ax is ax1 else None)
+            if ax is ax1:
+                for xi, mi, k in zip(x, m, ks):
+                    ax.annotate(str(len(per[k])), (xi, mi), textcoords="offset points", xytext=(0, 6),
+                                fontsize=5, ha="center", color=f"C{j}")
+    ax1.set_ylabel("wrap angle (deg)")
+    ax2.set_ylabel("z amplitude (mm)")
+    for ax in (ax1, ax2):
+        ax.set_xlabel("twist cycle")
+    if ax1.get_legend_handles_labels()[0]:
+        ax1.set_title(f"mean per cycle, {confidence:.0%} interval (n above)", fontsize=9)
+        ax1.legend(fontsize=7, ncol=2)
+    else:
+        ax1.set_title("no complete twist cycle in any realisation", fontsize=9)
+    return _save(fig, path)

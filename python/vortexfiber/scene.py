@@ -239,6 +239,7 @@ class NozzleScene:
     duration: float = 1.5e-3                  # simulated time (s)
     timestep: float | None = None             # default: 0.8 x the fix's stable step
     dtcheck: str = "error"
+    strain_max: float = STRAIN_LIMIT           # rod strain that stops the run as unstable
     dump_interval: float = 2e-6               # s between dump frames
     thermo_interval: float = 2e-5
     field_spacing: float = 2e-4
@@ -261,6 +262,8 @@ class NozzleScene:
         for name in ("fiber_length", "rod_length", "draw_speed", "duration", "dump_interval", "field_spacing"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
+        if not (0 < self.strain_max < 1):
+            raise ValueError(f"strain_max must be a rod strain in (0, 1), got {self.strain_max}")
         if not (self.shape_noise >= 0 and math.isfinite(self.shape_noise)):
             raise ValueError(f"shape_noise must be a finite length >= 0 (m), got {self.shape_noise}")
         if not self.shape_noise < 0.1 * self.rod_length:
@@ -315,7 +318,7 @@ class NozzleScene:
             "nhead": self.n_held(fib), "vdraw": self.draw_speed, "g": self.gravity, "E": f"{self.youngs:g}",
             "nu": self.poisson, "drag": self.drag, "torque": self.torque, "friction": self.friction,
             "wallmodel": self.wall_model, "dtcheck": self.dtcheck,
-            "cutoff": f"{3 * float(fib.rod_lengths.max()):.6g}", "strainmax": f"{STRAIN_LIMIT:g}",
+            "cutoff": f"{3 * float(fib.rod_lengths.max()):.6g}", "strainmax": f"{self.strain_max:g}",
             "vmax": f"{SPEED_LIMIT:g}",
         }
 

@@ -36,7 +36,7 @@ from .demo import analyse
 from .run import run_script
 
 
-SWEEP_OUTPUTS = ("sweep.json", "conditions_z.png", "ensemble_z.png")
+SWEEP_OUTPUTS = ("sweep.json", "conditions_z.png", "ensemble_z.png", "ensemble_cycles.png")
 PERTURBATIONS = {"bow": 1e-5, "beads": 1e-9}     # kind: default delta (degrees, metres)
 
 # the observables of an ensemble (docs/observables.md): key, label, unit scale, unit, higher is better
@@ -113,7 +113,14 @@ def check_sweep(out: str | pathlib.Path, conditions: Iterable[str], jobs: int, f
     delta = PERTURBATIONS[perturbation] if delta is None else delta
     if isinstance(delta, bool) or not isinstance(delta, numbers.Real) or not (delta > 0 and math.isfinite(delta)):
         raise ValueError(f"delta must be a finite number > 0, got {delta!r}")
-    scenes = {(c, k): scene.NozzleScene(condition=c, **perturbed(params, k, perturbation, float(delta), seed))
+    root = params.pop("cfd_root", None)
+    if root is not None:   # field "cfd": condition X's CFD folder is root/cfd-X (made by 'vortexfiber cfd --out')
+        if params.get("field_source") != "cfd":
+            raise ValueError("cfd_root (--cfd-dir) needs field_source 'cfd' (--field cfd)")
+        if not pathlib.Path(root).is_dir():
+            raise ValueError(f"cfd_root (--cfd-dir) {str(root)!r} is not a folder")
+    scenes = {(c, k): scene.NozzleScene(condition=c, **perturbed(params, k, perturbation, float(delta), seed),
+                                        **({} if root is None else {"cfd_dir": str(pathlib.Path(root) / f"cfd-{c}")}))
               for c in conds for k in range(n)}
     scene.check_folder(out, force)
     return scenes
@@ -202,7 +209,8 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     """Write and run the nozzle scene of each condition and realisation (``params`` are
     :class:`vortexfiber.scene.NozzleScene` fields, the same for all), analyse them and write
     ``out/sweep.json``, ``out/conditions_z.png`` (realisation 0 of each condition) and
-    ``out/ensemble_z.png`` (bands; with more than one realisation). One realisation: folders ``out/<condition>``; more:
+    ``out/ensemble_z.png`` (bands) and ``out/ensemble_cycles.png`` (wrap angle and amplitude per cycle; both
+    with more than one realisation). One realisation: folders ``out/<condition>``; more:
     ``out/<condition>/r<k>``. Returns the content of sweep.json.
 
     Every argument is checked before anything is written: the conditions (known, each once),
@@ -248,6 +256,7 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     plot.conditions({c: results[c][0] for c in conds}, out / "conditions_z.png")
     if n > 1:
         plot.ensemble_bands(results, out / "ensemble_z.png")
+        plot.ensemble_cycles(results, out / "ensemble_cycles.png")
     table = {c: {k: s[k] for k in ("complete", "twist_cycles", "turns_about_axis", "max_end_speed_m_s", "wall_impacts",
                                    "end_enters_spindle_s", "lammps_wall_time_s")} |
              {"mean_wrap_angle_deg": s["free_end"]["mean_wrap_angle"]} for c, (s, *_) in summaries.items()}
@@ -268,7 +277,7 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     (out / "sweep.json").write_text(json.dumps(doc, indent=1) + "\n")
     if verbose:
         print(report(doc))
-        print(f"results in {out}/ (sweep.json, conditions_z.png, " + ("ensemble_z.png, one folder per condition and "
+        print(f"results in {out}/ (sweep.json, conditions_z.png, " + ("ensemble_z.png, ensemble_cycles.png, one folder per condition and "
               "realisation)" if n > 1 else "one folder per condition)"))
     return doc
 

@@ -356,7 +356,7 @@ wallDist { method meshWave; }
 def solution(s: CaseSettings) -> str:
     return header("dictionary", "fvSolution") + f"""solvers
 {{
-    p {{ solver GAMG; smoother GaussSeidel; tolerance 1e-7; relTol 0.05; }}
+    p {{ solver GAMG; smoother GaussSeidel; tolerance 1e-7; relTol 0.01; }}   // 0.05 left the fine mesh 1.1 % out of mass balance
     "(U|k|epsilon)" {{ solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0.1; }}
 }}
 SIMPLE

@@ -54,54 +54,65 @@ def to_vtk(case: pathlib.Path, nprocs: int) -> pathlib.Path:
 
 
 def read_source(vtu: pathlib.Path) -> Source:
-    """The solution on the mesh's points: the averaged fields where fieldAverage wrote them."""
+    """The solution on the mesh: point values and each cell's own value (the averaged fields where
+    fieldAverage wrote them)."""
     import meshio
 
     m = meshio.read(vtu)
-    pd = m.point_data
+    pd, cd = m.point_data, m.cell_data
 
-    def pick(*names):
+    def pick(data, *names):
         for n in names:
-            if n in pd:
-                return np.asarray(pd[n])
-        raise CFDError(f"{vtu}: no point array {' or '.join(names)} (arrays: {', '.join(pd)})")
+            if n in data:
+                return n
+        raise CFDError(f"{vtu}: no array {' or '.join(names)} (arrays: {', '.join(data)})")
 
-    u = pick("UMean", "U")[:, :3]
-    k = pick("kMean", "k")
-    eps = pick("epsilonMean", "epsilon")
-    for name, a in (("velocity", u), ("k", k), ("epsilon", eps)):
+    names = {"velocity": ("UMean", "U"), "k": ("kMean", "k"), "epsilon": ("epsilonMean", "epsilon")}
+    point = {q: np.asarray(pd[pick(pd, *n)]) for q, n in names.items()}
+    point["velocity"] = point["velocity"][:, :3]
+    cell_name = {q: pick(cd, *n) for q, n in names.items()}
+    for q, a in point.items():
         if not np.all(np.isfinite(a)):
-            raise CFDError(f"{vtu}: NaN or Inf in {name}: the solution is not usable")
-    tets = []
-    for block in m.cells:      # the polyhedra come as many small blocks of pyramids and tets
-        if block.type in _SPLIT:
-            c = np.asarray(block.data)
-            for t in _SPLIT[block.type]:
-                tets.append(c[:, t])
+            raise CFDError(f"{vtu}: NaN or Inf in {q}: the solution is not usable")
+    tets, cells = [], {q: [] for q in names}
+    for b, block in enumerate(m.cells):  # the polyhedra come as many small blocks of pyramids and tets
+        if block.type not in _SPLIT:
+            continue
+        c = np.asarray(block.data)
+        for t in _SPLIT[block.type]:
+            tets.append(c[:, t])
+            for q, n in cell_name.items():
+                cells[q].append(np.asarray(cd[n][b]))
     if not tets:
         raise CFDError(f"{vtu}: no volume cells")
-    return Source(m.points[:, :3], u, None, None, np.vstack(tets), str(vtu), extra={"k": k, "epsilon": eps})
+    cv = {q: np.concatenate(a) for q, a in cells.items()}
+    cv["velocity"] = cv["velocity"][:, :3]
+    return Source(m.points[:, :3], point["velocity"], None, None, np.vstack(tets), str(vtu),
+                  extra={"k": point["k"], "epsilon": point["epsilon"]}, cell_values=cv)
 
 
 def to_grid(src: Source, nozzle: geometry.Nozzle, spacing: float = 1e-4, rho: float = AIR_DENSITY,
-            mu: float = AIR_VISCOSITY) -> Grid:
-    g = resample(src, spacing, grid_bounds(nozzle, spacing), density=rho, viscosity=mu)
+            mu: float = AIR_VISCOSITY, sampling: str = "cell") -> Grid:
+    """The grid; ``sampling`` "cell" (default) takes each grid point's cell value, "point"
+    interpolates the mesh's point values (zero on the walls: it thins the chamber's wall jet)."""
+    g = resample(src, spacing, grid_bounds(nozzle, spacing), density=rho, viscosity=mu, sampling=sampling)
     if not np.all(np.isfinite(g.velocity)):
         raise CFDError("resampled field has NaN velocities")
     g.velocity[g.mask < 0.5] = 0.0
     return g
 
 
-def export(case: pathlib.Path, nozzle: geometry.Nozzle, nprocs: int, spacing: float = 1e-4, say=print) -> tuple[Grid, dict]:
+def export(case: pathlib.Path, nozzle: geometry.Nozzle, nprocs: int, spacing: float = 1e-4, say=print,
+           sampling: str = "cell") -> tuple[Grid, dict]:
     t0 = time.perf_counter()
     vtu = to_vtk(case, nprocs)
     t1 = time.perf_counter()
     src = read_source(vtu)
     t2 = time.perf_counter()
-    g = to_grid(src, nozzle, spacing)
+    g = to_grid(src, nozzle, spacing, sampling=sampling)
     t3 = time.perf_counter()
     info = {"vtu": str(vtu), "vtu_points": len(src.points), "tets": len(src.tets), "grid_shape": list(g.shape),
-            "spacing": spacing, "fluid_points": int(g.mask.sum()),
+            "spacing": spacing, "sampling": sampling, "fluid_points": int(g.mask.sum()),
             "seconds": {"reconstruct_foamToVTK": t1 - t0, "read_vtu": t2 - t1, "resample": t3 - t2}}
     say(f"export: {len(src.points)} mesh points -> grid {g.shape} at {spacing * 1e3:.2f} mm "
         f"({info['fluid_points']} fluid points) in {t3 - t0:.0f} s")

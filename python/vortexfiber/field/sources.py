@@ -29,6 +29,9 @@ class Source:
     tets: np.ndarray | None = None  # (K, 4) point indices, or None for a point cloud
     name: str = ""
     extra: dict | None = None  # name -> (M,) scalars resampled alongside (e.g. k, epsilon)
+    # the solver's own cell values, one per tetrahedron (its parent cell's): "velocity" (K, 3) and
+    # any extra name (K,); resample(sampling="cell") takes these instead of interpolating the points
+    cell_values: dict | None = None
 
     def __post_init__(self) -> None:
         self.points = np.asarray(self.points, float)
@@ -48,6 +51,13 @@ class Source:
         for k, a in self.extra.items():
             if len(a) != len(self.points):
                 raise ValueError(f"{self.name}: {k} has {len(a)} values for {len(self.points)} points")
+        self.cell_values = {k: np.asarray(a, float) for k, a in (self.cell_values or {}).items()}
+        for k, a in self.cell_values.items():
+            if self.tets is None or len(a) != len(self.tets):
+                raise ValueError(f"{self.name}: cell values {k} need one value per tetrahedron "
+                                 f"({0 if self.tets is None else len(self.tets)}), got {len(a)}")
+            if not np.all(np.isfinite(a)):
+                raise ValueError(f"{self.name}: cell values {k} have a NaN or Inf value")
         for k, a in [(k, getattr(self, k)) for k in ("points", "velocity", "density", "viscosity")] + \
                 list(self.extra.items()):
             if a is None:
@@ -245,7 +255,7 @@ def default_spacing(src: Source) -> float:
 
 def _locate(src: Source, tets: np.ndarray, origin: np.ndarray, h: np.ndarray, n: np.ndarray,
             chunk: int = 20000, tol: float = 1e-10):
-    """For every grid point inside a tetrahedron: (flat grid index, tet index, barycentric weights)."""
+    """For every grid point inside a tetrahedron: (flat grid index, tet row index, barycentric weights)."""
     P = src.points
     out_idx, out_tet, out_w = [], [], []
     for s in range(0, len(tets), chunk):
@@ -254,6 +264,7 @@ def _locate(src: Source, tets: np.ndarray, origin: np.ndarray, h: np.ndarray, n:
         A = np.transpose(v[:, 1:] - v[:, :1], (0, 2, 1))  # columns v1-v0, v2-v0, v3-v0
         det = np.linalg.det(A)
         ok = np.abs(det) > 1e-30 * np.max(np.abs(A), axis=(1, 2)) ** 3
+        rows = s + np.flatnonzero(ok)
         T, v, A = T[ok], v[ok], A[ok]
         Ainv = np.linalg.inv(A)
         lo = np.ceil((v.min(axis=1) - origin) / h - 1e-9).astype(int)
@@ -274,10 +285,10 @@ def _locate(src: Source, tets: np.ndarray, origin: np.ndarray, h: np.ndarray, n:
         inside = np.all(w >= -tol, axis=1)
         flat = ijk[:, 0] + n[0] * (ijk[:, 1] + n[1] * ijk[:, 2])
         out_idx.append(flat[inside])
-        out_tet.append(T[tid[inside]])
+        out_tet.append(rows[tid[inside]])
         out_w.append(w[inside])
     if not out_idx:
-        return np.zeros(0, int), np.zeros((0, 4), int), np.zeros((0, 4))
+        return np.zeros(0, int), np.zeros(0, int), np.zeros((0, 4))
     idx, tet, w = np.concatenate(out_idx), np.concatenate(out_tet), np.concatenate(out_w)
     idx, first = np.unique(idx, return_index=True)  # a point on a shared face: the first cell
     return idx, tet[first], w[first]
@@ -306,14 +317,21 @@ def _delaunay(src: Source, Delaunay) -> np.ndarray:
 
 
 def resample(src: Source, spacing: float | None = None, bounds=None, density: float | None = None,
-             viscosity: float | None = None, max_distance: float | None = None) -> Grid:
+             viscosity: float | None = None, max_distance: float | None = None, sampling: str = "point") -> Grid:
     """Resample a source onto a regular grid by linear interpolation inside the source cells.
 
     ``spacing``: grid spacing (default :func:`default_spacing`); ``bounds`` (xlo, xhi, ylo, yhi,
     zlo, zhi), default the source's bounding box; ``density``/``viscosity``: constants used when
     the source has none; ``max_distance`` (point clouds): grid points farther than this from every
     source point are outside the fluid (default 2 x spacing), so a concave domain's walls stay walls.
+    ``sampling="cell"``: a grid point takes the value of the cell it lies in (the source's
+    ``cell_values``: a finite-volume solution's own cell averages) instead of interpolating the
+    point values, which are zero on no-slip walls and so thin a near-wall jet over one cell.
     """
+    if sampling not in ("point", "cell"):
+        raise ValueError(f"sampling must be 'point' or 'cell', got {sampling!r}")
+    if sampling == "cell" and "velocity" not in (src.cell_values or {}):
+        raise ValueError(f"{src.name}: sampling='cell' needs the source's cell values (cell_values['velocity'])")
     from scipy.spatial import Delaunay, cKDTree
 
     h = float(spacing) if spacing else default_spacing(src)
@@ -327,7 +345,8 @@ def resample(src: Source, spacing: float | None = None, bounds=None, density: fl
     tets = src.tets
     if tets is None:
         tets = _delaunay(src, Delaunay)
-    idx, tet, w = _locate(src, np.asarray(tets), origin, hv, n)
+    tets = np.asarray(tets)
+    idx, row, w = _locate(src, tets, origin, hv, n)
     npts = int(np.prod(n))
 
     def coords(flat: np.ndarray) -> np.ndarray:   # grid point of a flat index (x fastest)
@@ -338,7 +357,7 @@ def resample(src: Source, spacing: float | None = None, bounds=None, density: fl
     if max_distance is not None and len(idx):
         d, _ = cKDTree(src.points).query(coords(idx))
         keep = d <= max_distance
-        idx, tet, w = idx[keep], tet[keep], w[keep]
+        idx, row, w = idx[keep], row[keep], w[keep]
     if len(idx) == 0:
         raise ValueError(f"{src.name}: no grid point lies inside the source cells; check bounds and spacing")
     mask = np.zeros(npts)
@@ -348,16 +367,19 @@ def resample(src: Source, spacing: float | None = None, bounds=None, density: fl
     if len(outside) and (src.density is not None or src.viscosity is not None or src.extra):
         nearest = idx[cKDTree(coords(idx)).query(coords(outside))[1]]
 
-    def interp(a: np.ndarray) -> np.ndarray:
-        vals = np.einsum("kc,kc...->k...", w, a[tet])
+    def interp(a: np.ndarray, name: str | None = None) -> np.ndarray:
+        if sampling == "cell" and name in src.cell_values:
+            vals = src.cell_values[name][row]
+        else:
+            vals = np.einsum("kc,kc...->k...", w, a[tets[row]])
         full = np.zeros((npts,) + a.shape[1:])
         full[idx] = vals
         return full
 
-    def scalar(a: np.ndarray | None, const: float | None) -> np.ndarray | None:
+    def scalar(a: np.ndarray | None, const: float | None, name: str | None = None) -> np.ndarray | None:
         if a is None:
             return None if const is None else np.full(npts, float(const))
-        full = interp(a)
+        full = interp(a, name)
         full[outside] = full[nearest]   # no blending with zero at walls
         return full
 
@@ -366,12 +388,13 @@ def resample(src: Source, spacing: float | None = None, bounds=None, density: fl
     def to3(a: np.ndarray | None) -> np.ndarray | None:   # flat (x fastest) -> (nx, ny, nz[, 3])
         return None if a is None else a.reshape(shape[::-1] + a.shape[1:]).swapaxes(0, 2)
 
-    vel = to3(interp(src.velocity))
+    vel = to3(interp(src.velocity, "velocity"))
     rho = scalar(src.density, density)
     mu = scalar(src.viscosity, viscosity)
-    extra = {k: to3(scalar(a, None)) for k, a in src.extra.items()}
+    extra = {k: to3(scalar(a, None, k)) for k, a in src.extra.items()}
     g = Grid(origin, hv, vel, to3(rho), to3(mu), None, to3(mask), extra=extra)
     g.meta["source"] = src.name
+    g.meta["sampling"] = sampling
     return g
 
 

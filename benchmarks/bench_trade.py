@@ -1,0 +1,143 @@
+"""The speed/accuracy trade of the nozzle scene, measured on its observables (not a test;
+docs/performance.md, "The speed/accuracy trade").
+
+Every variant changes one knob of the reference scene (condition B, 105 rods, 0.8 x the stable
+step, drag ``paper``, impulse walls, 0.2 mm field grid on the medium-mesh CFD field) and runs the
+same ensemble (``--realisations`` N, the initial bow turned by k x 1e-5 deg) in the same session as
+the reference, so the cost ratio is measured against a peer. For each observable the table gives
+the shift of the ensemble mean in units of the reference ensemble's standard deviation, and whether
+the Welch 95 % interval of the difference excludes 0 ("*"). A variant whose runs stop with an error
+(a guard of fix beadrod, say) is listed with the error.
+
+    PYTHONPATH=python python benchmarks/bench_trade.py --realisations 12 [--cfd-dir DIR] [--only NAME ...]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import pathlib
+import statistics
+import tempfile
+import time
+
+import numpy as np
+
+from vortexfiber import stats
+from vortexfiber.scene import NozzleScene
+from vortexfiber.sweep import run_sweep
+
+KEYS = (("twist_cycles", "cycles", 1.0), ("first_amplitude", "first amplitude", 1e3),
+        ("mean_amplitude", "mean amplitude", 1e3), ("mean_wrap_angle", "wrap angle", 1.0),
+        ("bore_entry", "bore entry", 1e3))
+
+
+def variants(cfd_dir: pathlib.Path | None) -> dict[str, dict]:
+    ref = NozzleScene()
+    v = {
+        "reference": {},
+        "52 rods": {"rod_length": 2e-4},
+        "210 rods": {"rod_length": 5e-5},
+        "step 0.4 x stable": {"timestep": float(f"{0.4 * ref.stable_step:.3g}")},
+        "step 1.6 x stable, dtcheck auto": {"timestep": float(f"{1.6 * ref.stable_step:.3g}"), "dtcheck": "auto",
+                                            "strain_max": 0.2},
+        "drag stokes": {"drag": "stokes"},
+        "drag cotton": {"drag": "cotton"},
+        "walls hertz": {"wall_model": "hertz"},
+        "field grid 0.1 mm": {"field_spacing": 1e-4},
+        "field grid 0.4 mm": {"field_spacing": 4e-4},
+    }
+    if cfd_dir is not None:
+        for mesh in ("coarse", "fine"):
+            f = cfd_dir / f"B-{mesh}" / "field.npz"
+            if f.exists():
+                v[f"CFD {mesh} mesh"] = {"field_source": str(f)}
+    return v
+
+
+def run_variant(name: str, params: dict, n: int, jobs: int, duration: float | None, base: dict,
+                tmp: pathlib.Path) -> dict:
+    p = base | params
+    if duration:
+        p["duration"] = duration
+    t = time.perf_counter()
+    try:
+        doc = run_sweep(tmp / name.replace(" ", "_").replace(",", ""), "B", jobs=jobs, verbose=False,
+                        realisations=n, **p)
+    except Exception as e:   # noqa: BLE001 - a variant that fails is a result of this table
+        return {"error": str(e).strip().splitlines()[-1][:200], "wall_s": time.perf_counter() - t}
+    runs = doc["runs"]["B"]
+    return {"values": doc["observables"]["B"], "lammps_s": [r["lammps_wall_time_s"] for r in runs],
+            "complete": sum(bool(r["complete"]) for r in runs), "wall_s": time.perf_counter() - t}
+
+
+def column(values: list[dict], key: str) -> list[float]:
+    return [float(v[key]) for v in values if v.get(key) is not None and math.isfinite(float(v[key]))]
+
+
+def table(res: dict[str, dict], n: int) -> str:
+    ref = res["reference"]
+    t_ref = statistics.mean(ref["lammps_s"])
+    head = "| variant | cost (x reference) | " + " | ".join(label for _, label, _ in KEYS) + " |"
+    lines = [head, "|---|---:|" + "---:|" * len(KEYS)]
+
+    def spread(k: str, s: float) -> str:
+        a = column(ref["values"], k)
+        return f"{np.mean(a) * s:.3g} +- {np.std(a, ddof=1) * s:.2g}" if len(a) > 1 else f"({len(a)}/{n} defined)"
+
+    lines.append("| reference: mean +- sd | 1.00 | " + " | ".join(spread(k, s) for k, _, s in KEYS) + " |")
+    for name, r in res.items():
+        if name == "reference":
+            continue
+        if "error" in r:
+            lines.append(f"| {name} | fails | {r['error']} |" + " |" * (len(KEYS) - 1))
+            continue
+        cells = []
+        for k, _, _ in KEYS:
+            a, b = column(r["values"], k), column(ref["values"], k)
+            if len(a) < 2 or len(b) < 2:
+                cells.append(f"({len(a)}/{n} defined)")
+                continue
+            sd = float(np.std(b, ddof=1))
+            c = stats.compare(a, b)
+            shift = c["difference"] / sd if sd > 0 else (0.0 if c["difference"] == 0 else math.inf)
+            cells.append(f"{shift:+.2f}{'*' if c['separated'] else ''}")
+        cost = statistics.mean(r["lammps_s"]) / t_ref
+        lines.append(f"| {name} | {cost:.2f} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--realisations", type=int, default=12)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--duration", type=float, default=None, help="simulated time (s); default the scene's")
+    ap.add_argument("--field", default="cfd", help="cfd (the shipped field of B) or surrogate")
+    ap.add_argument("--cfd-dir", type=pathlib.Path, default=None,
+                    help="folder with B-coarse/ and B-fine/ of 'vortexfiber cfd' (adds the CFD mesh variants)")
+    ap.add_argument("--only", nargs="*", default=None, help="variants to run besides the reference")
+    ap.add_argument("--json", type=pathlib.Path, default=None, help="write the raw results here")
+    args = ap.parse_args()
+    vs = variants(args.cfd_dir)
+    if args.only:
+        unknown = set(args.only) - set(vs)
+        if unknown:
+            raise SystemExit(f"unknown variants {sorted(unknown)}; known: {list(vs)}")
+        vs = {k: v for k, v in vs.items() if k == "reference" or k in args.only}
+    base = {"field_source": args.field}
+    res = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, params in vs.items():
+            res[name] = run_variant(name, params, args.realisations, args.jobs, args.duration, base, pathlib.Path(tmp))
+            r = res[name]
+            what = f"error: {r['error']}" if "error" in r else f"{r['complete']}/{args.realisations} complete"
+            print(f"{name}: {what} in {r['wall_s']:.0f} s", flush=True)
+    if args.json:
+        args.json.write_text(json.dumps(res, indent=1, default=float) + "\n")
+    print(f"\n{args.realisations} realisations per variant, condition B, field {args.field}; shift of the ensemble "
+          "mean in reference standard deviations (* : Welch 95 % interval of the difference excludes 0)\n")
+    print(table(res, args.realisations))
+
+
+if __name__ == "__main__":
+    main()
