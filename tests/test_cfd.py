@@ -164,6 +164,27 @@ def test_export_samples_the_cells_not_the_wall_points(tmp_path):
         field.resample(field.Source(P, pu, tets=src.tets), h, box, sampling="cell")
 
 
+def test_explicit_cfd_dir_wins_over_the_shipped_field(tmp_path):
+    """A sweep on another mesh level (--cfd-dir) must use that folder's field for B too, not the
+    shipped medium-mesh one; without the folder, B falls back to the shipped field."""
+    import json
+    from dataclasses import asdict
+
+    from vortexfiber.field import Grid
+
+    folder = tmp_path / "cfd-B"
+    (folder / "case").mkdir(parents=True)
+    (folder / "case" / ".done-export").write_text("{}")
+    (folder / "case" / "vortexfiber-case.json").write_text(json.dumps({"nozzle": asdict(B)}))
+    shape = (3, 3, 3)
+    g = Grid([0, 0, 0], [1e-4] * 3, np.full(shape + (3,), 7.0), 1.225, 1.79e-5, None, np.ones(shape))
+    export.save_compact(g, folder / "field.npz", {"kind": "CFD test"})
+    h, origin = cfd.field_for("B", cfd_dir=folder, spacing=1e-4)
+    assert origin == str(folder / "field.npz") and np.all(h.velocity == 7.0)
+    h2, origin2 = cfd.field_for("B", cfd_dir=tmp_path / "none", spacing=2e-4)
+    assert origin2.startswith("shipped")
+
+
 def test_shipped_field_is_cfd_at_the_seed_speed():
     p = cfd.shipped_path("B")
     assert p.stat().st_size <= 20e6

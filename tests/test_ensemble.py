@@ -53,6 +53,8 @@ def test_two_conditions_three_realisations(tmp_path, capsys):
     (["--delta", "-1"], "argument --delta: must be a finite number > 0, got -1"),
     (["--seed", "-2"], "argument --seed: must be >= 0, got -2"),
     (["--perturbation", "beads", "--delta", "1e-4"], "shape_noise 0.0001 m is not a small perturbation"),
+    (["--cfd-dir", "."], "cfd_root (--cfd-dir) needs field_source 'cfd' (--field cfd)"),
+    (["--field", "cfd", "--cfd-dir", "no/such/dir"], "cfd_root (--cfd-dir) 'no/such/dir' is not a folder"),
 ])
 def test_bad_ensemble_arguments_write_nothing(tmp_path, capsys, argv, match):
     out = tmp_path / "s"

@@ -229,16 +229,18 @@ def field_available(condition: str, nozzle: geometry.Nozzle | None = None,
 
 def field_for(condition: str, nozzle: geometry.Nozzle | None = None, spacing: float = 2e-4,
               cfd_dir: str | pathlib.Path | None = None, nprocs: int = 2, mesh: str = "medium", say=print):
-    """The CFD field grid of a nozzle for a scene, and where it came from: the shipped one (condition
-    B's standard nozzle), one computed before in ``cfd_dir`` (default ``cfd-<condition>``), or
-    computed now with :func:`run` (needs OpenFOAM)."""
+    """The CFD field grid of a nozzle for a scene, and where it came from: one computed before in
+    an explicitly given ``cfd_dir``; else the shipped one (condition B's standard nozzle); else one
+    computed before in ``cfd-<condition>``; else computed now with :func:`run` in ``cfd_dir``
+    (default ``cfd-<condition>``; needs OpenFOAM)."""
     nz = nozzle or geometry.condition(condition)
     std = condition in geometry.CONDITIONS and nz == geometry.condition(condition)
-    if std and shipped_path(condition).exists():
-        return load_from(shipped_path(condition), spacing), f"shipped {shipped_path(condition).name}"
     folder = pathlib.Path(cfd_dir or f"cfd-{condition}")
     f = folder / "field.npz"
-    if not f.exists() or not (folder / "case" / ".done-export").exists():
+    computed = f.exists() and (folder / "case" / ".done-export").exists()
+    if std and shipped_path(condition).exists() and not (cfd_dir is not None and computed):
+        return load_from(shipped_path(condition), spacing), f"shipped {shipped_path(condition).name}"
+    if not computed:
         say(f"no CFD field for condition {condition} yet: computing it in {folder} (OpenFOAM, {mesh} mesh)")
         run(condition, mesh, nprocs, folder, nozzle=nz, say=say)
     meta = json.loads((folder / "case" / "vortexfiber-case.json").read_text())
