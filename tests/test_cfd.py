@@ -264,3 +264,26 @@ def test_early_stopped_solver_is_detected(coarse, tmp_path):
     with pytest.raises(cfd.CFDError, match=r"stopped early .* iteration 1 of 30(.*\n)+.*End"):
         pipeline.solve(c, 2, say=lambda *a: None, progress=False, extensions=0)
     assert not (c / ".done-solve").exists()
+
+
+@needs_foam
+def test_initial_from_maps_another_solution(coarse, tmp_path):
+    """--initial-from: time 0 of a new case holds the mapped solution (non-uniform U, the fields of
+    0.orig only); another nozzle or an unsolved folder is refused with its reason."""
+    out, _ = coarse
+    c = tmp_path / "mapped"
+    shutil.copytree(out / "case", c, ignore=shutil.ignore_patterns("processor*", "[1-9]*", "postProcessing", "VTK",
+                                                                 ".done-solve", ".done-export", "log.*"))
+    pipeline._prepare_fields(c, 1, out)
+    assert sorted(p.name for p in (c / "0").iterdir()) == sorted(p.name for p in (c / "0.orig").iterdir())
+    head = (c / "0" / "U").read_bytes()[:4000]
+    assert b"internalField   nonuniform" in head or b"internalField nonuniform" in head
+    with pytest.raises(vf_case.CFDError, match="not a finished 'vortexfiber cfd' folder"):
+        pipeline._prepare_fields(c, 1, tmp_path)
+    import json
+
+    meta = json.loads((c / "vortexfiber-case.json").read_text())
+    meta["nozzle"]["H"] = 1.45
+    (c / "vortexfiber-case.json").write_text(json.dumps(meta))
+    with pytest.raises(vf_case.CFDError, match="its nozzle differs"):
+        pipeline._prepare_fields(c, 1, out)

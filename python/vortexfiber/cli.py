@@ -134,6 +134,9 @@ def main(argv: list[str] | None = None) -> int:
                        help="jet inflow speed (m/s), default calibrated")
     p_cfd.add_argument("--iterations", type=_whole_number_at_least_1, default=None,
                        help="SIMPLE iterations (default per mesh)")
+    p_cfd.add_argument("--initial-from", default=None, metavar="DIR",
+                       help="start from the solution of a finished 'cfd' folder of the same nozzle on another mesh "
+                            "(mapFields), e.g. the fine mesh from the medium one")
     p_mesh = sub.add_parser("meshes", help="regenerate the nozzle STL walls of conditions A-G")
     p_mesh.add_argument("--out", default="meshes", help="output folder")
     p_vtk = sub.add_parser("vtk", help="write a run scene folder's ParaView files (fibers over time, walls, field)")
@@ -213,7 +216,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
 
         try:
             cfd.run(args.condition, args.mesh, args.np, args.out or f"cfd-{args.condition}",
-                    jet_speed=args.jet_speed or cfd.DEFAULT_JET_SPEED, iterations=args.iterations)
+                    jet_speed=args.jet_speed or cfd.DEFAULT_JET_SPEED, iterations=args.iterations,
+                    initial_from=args.initial_from)
         except cfd.OpenFOAMMissing as e:
             print(f"vortexfiber cfd: {e}", file=sys.stderr)
             return 3

@@ -116,9 +116,11 @@ def mach(g, temperature: float = 293.0) -> dict:
 def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | pathlib.Path = "cfd-B",
         jet_speed: float = DEFAULT_JET_SPEED, iterations: int | None = None, spacing: float = 1e-4,
         nozzle: geometry.Nozzle | None = None, say=print, progress: bool = True, extensions: int = 2,
-        require_converged: bool = True) -> dict:
+        require_converged: bool = True, initial_from: str | pathlib.Path | None = None) -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
-    Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures."""
+    Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
+    ``initial_from``: a finished ``cfd`` folder of the same nozzle on another mesh whose solution
+    is mapped onto this mesh as the start (the solve then needs fewer iterations)."""
     from . import export, figures, foam, pipeline
 
     foam.project_dir()       # OpenFOAM present? (raises OpenFOAMMissing with the install line)
@@ -139,7 +141,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         write_case(nozzle, case, s, condition)
     t0 = time.perf_counter()
     m = pipeline.mesh(case, nprocs, say)
-    sol = pipeline.solve(case, nprocs, say, progress, extensions)
+    sol = pipeline.solve(case, nprocs, say, progress, extensions, initial_from=initial_from)
     field_p = out / "field.npz"
     if not field_p.exists() or not (case / ".done-export").exists():
         g, ex = export.export(case, nozzle, nprocs, spacing, say)
@@ -155,6 +157,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     flux = sol["flux_m3_s"]
     summary = {
         "condition": condition, "mesh": mesh, "nprocs": nprocs, "jet_speed_m_s": jet_speed,
+        "initial_from": None if initial_from is None else str(initial_from),
         "mesh_info": m, "solve": sol, "export": ex,
         "characteristic_speed_m_s": {"monitor_tip_zone": sol["tip_speed_m_s"], "monitor_plane": sol["plane_speed_m_s"],
                                      "grid_tip_zone": characteristic_speed(g, nozzle)},

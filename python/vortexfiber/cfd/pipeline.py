@@ -211,12 +211,38 @@ def latest_iteration(case: pathlib.Path) -> int:
     return max(its, default=0)
 
 
-def _prepare_fields(case: pathlib.Path, nprocs: int) -> None:
+def _source_case(case: pathlib.Path, initial_from: str | pathlib.Path) -> pathlib.Path:
+    """The finished case of another ``vortexfiber cfd`` folder of the same nozzle, to start from."""
+    src = pathlib.Path(initial_from).resolve()
+    src = src / "case" if (src / "case").is_dir() else src
+    if not (src / ".done-solve").exists() or not (src / "vortexfiber-case.json").exists():
+        raise CFDError(f"initial_from {initial_from}: not a finished 'vortexfiber cfd' folder (no case/.done-solve)")
+    mine = json.loads((case / "vortexfiber-case.json").read_text())["nozzle"]
+    theirs = json.loads((src / "vortexfiber-case.json").read_text())["nozzle"]
+    if mine != theirs:
+        raise CFDError(f"initial_from {initial_from}: its nozzle differs from this case's; map only between meshes of "
+                       "the same nozzle")
+    if not any(d.is_dir() and re.match(r"^\d+$", d.name) and d.name != "0" for d in src.iterdir()):
+        raise CFDError(f"initial_from {initial_from}: no reconstructed solution in {src} (run its export first)")
+    return src
+
+
+def _prepare_fields(case: pathlib.Path, nprocs: int, initial_from: str | pathlib.Path | None = None) -> None:
+    """Time 0 from 0.orig; with ``initial_from``, U, p, k, epsilon and nut mapped from the latest
+    solution of another mesh of the same nozzle (``mapFields -consistent``), e.g. a fine mesh from
+    the medium one: it starts from a developed flow instead of rest."""
     if (case / "0").exists():
         shutil.rmtree(case / "0")
     shutil.copytree(case / "0.orig", case / "0")
     for d in case.glob("processor*"):
         shutil.rmtree(d)
+    if initial_from is not None:
+        src = _source_case(case, initial_from)
+        foam.run(case, "mapFields", [str(src), "-consistent", "-sourceTime", "latestTime"])
+        keep = {f.name for f in (case / "0.orig").iterdir()}
+        for f in (case / "0").iterdir():      # mapped averages and function-object fields: start afresh
+            if f.name not in keep:
+                f.unlink()
     if nprocs > 1:
         foam.run(case, "decomposePar", ["-force"])
 
@@ -237,10 +263,11 @@ def extend(case: pathlib.Path, more: int) -> int:
 
 
 def solve(case: pathlib.Path, nprocs: int, say=print, progress: bool = True, extensions: int = 2,
-          more: int = 300) -> dict:
-    """Run simpleFoam to the case's iteration count; while the monitors say it has not converged,
-    run ``more`` iterations again, at most ``extensions`` times."""
-    info = _solve_once(case, nprocs, say, progress)
+          more: int = 300, initial_from: str | pathlib.Path | None = None) -> dict:
+    """Run simpleFoam to the case's iteration count (from rest, or from ``initial_from``: see
+    :func:`_prepare_fields`); while the monitors say it has not converged, run ``more`` iterations
+    again, at most ``extensions`` times."""
+    info = _solve_once(case, nprocs, say, progress, initial_from)
     for _ in range(extensions):
         if info["converged"]:
             break
@@ -251,13 +278,14 @@ def solve(case: pathlib.Path, nprocs: int, say=print, progress: bool = True, ext
     return info
 
 
-def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = True) -> dict:
+def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = True,
+                initial_from: str | pathlib.Path | None = None) -> dict:
     s = settings_of(case)
     if _done(case, "solve"):
         return _info(case, "solve")
     start = latest_iteration(case)
     if start == 0:
-        _prepare_fields(case, nprocs)
+        _prepare_fields(case, nprocs, initial_from)
     elif nprocs > 1 and not (case / "processor0").is_dir():
         raise CFDError(f"{case}: cannot resume on {nprocs} ranks from a serial run; delete the case or use --np 1")
     say(f"solve: simpleFoam (realizableKE) on {nprocs} rank(s), iterations {start}..{s.iterations}")
