@@ -192,3 +192,7 @@ def test_wall_distance_and_contact(tmp_path):
     assert c["end_time"] == 0.0
     c = analysis.wall_contact(u, nz, end_id=1, gap=0.0)          # only the beads 9 um away
     assert c["fraction"] == pytest.approx(2 / 5 / 2) and c["end_time"] == pytest.approx(1e-6)
+    # the frames FreeEndMotion keeps (one read of the dump) give the same answer
+    fr = analysis.FreeEndMotion(u.atoms, keep_frames=True, band_abs=1e-5).run().results.frames
+    assert fr[1].shape == (2, 5, 3) and np.allclose(fr[1][0], pts, atol=1e-9)
+    assert analysis.wall_contact(u, nz, end_id=1, gap=0.0, frames=fr) == c

@@ -360,33 +360,38 @@ def wall_distance(nozzle, points: np.ndarray) -> np.ndarray:
     return best
 
 
-def wall_contact(u: Universe, nozzle, end_id: int | None = None, gap: float = CONTACT_GAP) -> dict:
+def wall_contact(u: Universe, nozzle, end_id: int | None = None, gap: float = CONTACT_GAP,
+                 frames: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> dict:
     """How much of the fiber touches the walls, from the dump (independent of the time step and,
     as a fraction of the fiber, of the bead count; unlike the impact count of fix wall/mesh):
     a bead touches when its centre is within its radius + ``gap`` of a wall (:func:`wall_distance`).
+    ``frames``: (times, positions (frames, beads, 3), radii (frames, beads)), beads sorted by id,
+    as ``FreeEndMotion(keep_frames=True)`` records them, instead of reading the dump again.
 
     Returns ``fraction`` (time average over the frames of the share of beads touching),
     ``end_time`` (s, time the free end touches: frames touching x frame interval) and
     ``end_fraction`` (that time over the dumped interval)."""
-    ids = u.atoms.ids
+    ids = np.sort(u.atoms.ids)
     end_id = int(ids.max()) if end_id is None else int(end_id)
-    k_end = int(np.flatnonzero(np.sort(ids) == end_id)[0])
-    shares, touch_end, times = [], [], []
-    for ts in u.trajectory:
-        radius = 0.5 * np.asarray(ts.data["diameter"], float) if "diameter" in ts.data else None
-        if radius is None:
-            raise ValueError("the dump has no diameter column: wall_contact needs the bead radii")
-        order = np.argsort(ids)
-        d = wall_distance(nozzle, u.atoms.positions.astype(float)[order])
-        touching = d <= radius + gap
-        shares.append(float(touching.mean()))
-        touch_end.append(bool(touching[k_end]))
-        times.append(ts.time)
-    t = np.asarray(times)
+    k_end = int(np.flatnonzero(ids == end_id)[0])
+    if frames is None:
+        order = np.argsort(u.atoms.ids)
+        t, pos, rad = [], [], []
+        for ts in u.trajectory:
+            if "diameter" not in ts.data:
+                raise ValueError("the dump has no diameter column: wall_contact needs the bead radii")
+            t.append(ts.time)
+            pos.append(u.atoms.positions.astype(float)[order])
+            rad.append(0.5 * np.asarray(ts.data["diameter"], float))
+        frames = (np.asarray(t), np.asarray(pos), np.asarray(rad))
+    t, pos, rad = frames
+    if np.isnan(rad).any():
+        raise ValueError("the dump has no diameter column: wall_contact needs the bead radii")
+    touching = wall_distance(nozzle, pos) <= rad + gap          # (frames, beads)
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
     span = float(t[-1] - t[0]) if len(t) > 1 else 0.0
-    end_time = float(np.sum(touch_end)) * dt
-    return {"fraction": float(np.mean(shares)), "end_time": end_time,
+    end_time = float(np.sum(touching[:, k_end])) * dt
+    return {"fraction": float(touching.mean(axis=1).mean()), "end_time": end_time,
             "end_fraction": end_time / span if span > 0 else 0.0, "gap": gap}
 
 
@@ -459,8 +464,9 @@ class FreeEndMotion(AnalysisBase):
                  origin: Sequence[float] = (0.0, 0.0, 0.0), transverse: Sequence[float] = (0.0, 0.0, 1.0),
                  draw_speed: float = 6.5, band: float = 0.1, band_abs: float | None = None,
                  floor_diameters: float = 1.0, diameter: float | None = None,
-                 yarn_radius: float = YARN_RADIUS, **kwargs) -> None:
+                 yarn_radius: float = YARN_RADIUS, keep_frames: bool = False, **kwargs) -> None:
         super().__init__(atomgroup.universe.trajectory, **kwargs)
+        self.keep_frames = bool(keep_frames)   # results.frames: every bead of every frame (one read of the dump)
         ids = atomgroup.ids
         if len(ids) == 0:
             raise ValueError("FreeEndMotion needs a non-empty AtomGroup")
@@ -502,6 +508,11 @@ class FreeEndMotion(AnalysisBase):
         self._pos = np.zeros((self.n_frames, 3))
         self._vel = np.full((self.n_frames, 3), np.nan)
         self._time = np.zeros(self.n_frames)
+        if self.keep_frames:
+            atoms = self._end.universe.atoms
+            self._order = np.argsort(atoms.ids)
+            self._all = np.zeros((self.n_frames, len(atoms), 3))
+            self._radii = np.full((self.n_frames, len(atoms)), np.nan)
 
     def _single_frame(self) -> None:
         i = self._frame_index
@@ -509,10 +520,16 @@ class FreeEndMotion(AnalysisBase):
         self._time[i] = self._ts.time
         if self._ts.has_velocities:
             self._vel[i] = self._end.velocities[0]
+        if self.keep_frames:
+            self._all[i] = self._end.universe.atoms.positions[self._order]
+            if "diameter" in self._ts.data:
+                self._radii[i] = 0.5 * np.asarray(self._ts.data["diameter"], float)   # sorted by id
 
     def _conclude(self) -> None:
         r = self.results
         t, x = self._time, self._pos
+        if self.keep_frames:
+            r.frames = (t.copy(), self._all, self._radii)
         v = self._vel
         if np.isnan(v).any():
             v = np.gradient(x, t, axis=0) if len(t) > 1 else np.zeros_like(x)

@@ -50,7 +50,8 @@ def analyse(folder: str | pathlib.Path, plots: bool = True) -> tuple[analysis.Fr
     folder = pathlib.Path(folder)
     u, info = analysis.load_scene(folder)
     sc = info["scene"]
-    fe = analysis.FreeEndMotion(u.atoms, end_id=info["fiber"]["free_end_id"], draw_speed=sc["draw_speed"]).run()
+    fe = analysis.FreeEndMotion(u.atoms, end_id=info["fiber"]["free_end_id"], draw_speed=sc["draw_speed"],
+                                keep_frames=True).run()
     res = fe.results
     nozzle = geometry.Nozzle(**info["nozzle"])
     log = folder / info["files"]["log"]
@@ -85,7 +86,7 @@ def analyse(folder: str | pathlib.Path, plots: bool = True) -> tuple[analysis.Fr
         "wall_impacts_housing": int(thermo["f_wall[1]"][-1]) if "f_wall[1]" in thermo else None,
         "wall_impacts_spindle": int(thermo["f_wall[5]"][-1]) if "f_wall[5]" in thermo else None,
         "max_bead_reynolds": float(thermo["f_drag[7]"].max()) if "f_drag[7]" in thermo else None,
-        "wall_contact": analysis.wall_contact(u, nozzle, end_id=info["fiber"]["free_end_id"]),
+        "wall_contact": analysis.wall_contact(u, nozzle, end_id=info["fiber"]["free_end_id"], frames=res.frames),
         "field": info["field"]["kind"],
         "free_end": fe.summary(),
     }
