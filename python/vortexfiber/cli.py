@@ -143,9 +143,11 @@ def main(argv: list[str] | None = None) -> int:
     p_vtk.add_argument("folder", help="a scene folder that has been run (scene.json, dump)")
     p_vtk.add_argument("--out", default=None, help="output folder (default FOLDER/paraview)")
     p_vtk.add_argument("--force", action="store_true", help="write into an --out that holds other files")
+    p_study = sub.add_parser("study", help="judge the seed's statements on conditions A-G on an ensemble sweep")
+    p_study.add_argument("folder", help="a sweep folder (sweep.json) of 'sweep --realisations N'")
     args = parser.parse_args(argv)
     sub_parser = {"run": p_run, "demo": p_demo, "scene": p_scene, "sweep": p_sweep, "cfd": p_cfd,
-                  "meshes": p_mesh, "vtk": p_vtk}.get(args.cmd)
+                  "meshes": p_mesh, "vtk": p_vtk, "study": p_study}.get(args.cmd)
     try:
         return _command(args, sub_parser)
     except (ValueError, OSError, RuntimeError) as e:      # a failure while running: one clean message
@@ -224,6 +226,15 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         except cfd.CFDError as e:
             print(f"vortexfiber cfd: ERROR: {e}", file=sys.stderr)
             return 1
+        return 0
+    if args.cmd == "study":
+        from . import study
+
+        try:
+            doc = study.load(args.folder)
+        except FileNotFoundError as e:
+            sub_parser.error(str(e))
+        print(study.markdown(doc), end="")
         return 0
     if args.cmd == "vtk":
         from .vtkout import write_scene

@@ -1,0 +1,134 @@
+"""The seed's nozzle study (section 4, Figs. 18-23) judged on an ensemble sweep (docs/study.md).
+
+Each of the seed's statements about conditions A-G becomes a test on the realisations of a
+``vortexfiber sweep --realisations N`` (its ``sweep.json``):
+
+- an ordering "X above Y" on an observable: the Welch 95 % interval of mean(X) - mean(Y)
+  (:func:`vortexfiber.stats.compare`) above 0 **confirms** it, below 0 **contradicts** it, and
+  across 0 it **cannot decide** (with the realisations per condition that would separate the
+  observed difference);
+- a value "X has v": the 95 % t interval of the mean of X holding v is **consistent**, else it
+  **contradicts** (the interval is given);
+- "X similar to Y": an interval of the difference across 0 is **consistent** (not a proof of
+  equality), one that excludes 0 **contradicts**.
+
+``python -m vortexfiber study SWEEP_FOLDER`` prints the table in Markdown.
+"""
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import stats
+
+
+@dataclass(frozen=True)
+class Statement:
+    where: str           # the seed's figure
+    text: str            # what the seed says
+    kind: str            # "above" (a above b), "value" (a has value), "similar" (a and b)
+    key: str             # observable of vortexfiber.sweep.observables
+    a: str
+    b: str | None = None
+    value: float | None = None
+    transform: str = ""  # "abs": compare |observable| (the trough depth)
+
+
+# the seed's first trough is a negative z; it reads a deeper trough as stronger fiber separation
+STATEMENTS = (
+    Statement("Fig. 18", "B completes four twists", "value", "twist_cycles", "B", value=4),
+    Statement("Fig. 18", "C completes four twists", "value", "twist_cycles", "C", value=4),
+    Statement("Fig. 18", "B has a larger mean amplitude than A", "above", "mean_amplitude", "B", "A"),
+    Statement("Fig. 18", "B has a larger mean amplitude than C", "above", "mean_amplitude", "B", "C"),
+    Statement("Fig. 18", "A separates the fiber more than C (deeper first trough)", "above", "first_trough", "A", "C",
+              transform="abs"),
+    Statement("Fig. 18", "B separates the fiber more than C (deeper first trough)", "above", "first_trough", "B", "C",
+              transform="abs"),
+    Statement("Fig. 19", "B has a larger mean wrap angle than C", "above", "mean_wrap_angle", "B", "C"),
+    Statement("Fig. 19", "B's mean wrap angle is 34.80 deg", "value", "mean_wrap_angle", "B", value=34.80),
+    Statement("Fig. 20", "E completes fewer twists than B", "above", "twist_cycles", "B", "E"),
+    Statement("Fig. 20", "E completes fewer twists than D", "above", "twist_cycles", "D", "E"),
+    Statement("Fig. 20", "E completes three twists", "value", "twist_cycles", "E", value=3),
+    Statement("Fig. 20", "B separates the fiber more than D (first trough)", "above", "first_trough", "B", "D",
+              transform="abs"),
+    Statement("Fig. 20", "B has a larger mean amplitude than D", "above", "mean_amplitude", "B", "D"),
+    Statement("Fig. 20", "B has a larger mean amplitude than E", "above", "mean_amplitude", "B", "E"),
+    Statement("Fig. 21", "B has a larger mean wrap angle than D", "above", "mean_wrap_angle", "B", "D"),
+    Statement("Fig. 22", "B completes more twists than F", "above", "twist_cycles", "B", "F"),
+    Statement("Fig. 22", "B completes more twists than G", "above", "twist_cycles", "B", "G"),
+    Statement("Fig. 22", "F completes three twists", "value", "twist_cycles", "F", value=3),
+    Statement("Fig. 22", "F's first trough is similar to B's", "similar", "first_trough", "F", "B"),
+    Statement("Fig. 22", "F has a larger mean amplitude than B", "above", "mean_amplitude", "F", "B"),
+    Statement("Fig. 23", "B has a larger mean wrap angle than F", "above", "mean_wrap_angle", "B", "F"),
+    Statement("Fig. 23", "B has a larger mean wrap angle than G", "above", "mean_wrap_angle", "B", "G"),
+)
+SCALE = {"mean_amplitude": (1e3, "mm"), "first_trough": (1e3, "mm"), "mean_wrap_angle": (1.0, "deg"),
+         "twist_cycles": (1.0, "")}
+
+
+def _sample(values: dict[str, list[dict]], cond: str, key: str, transform: str) -> list[float]:
+    x = [float(r[key]) for r in values.get(cond, []) if r.get(key) is not None and math.isfinite(float(r[key]))]
+    return [abs(v) for v in x] if transform == "abs" else x
+
+
+def judge(st: Statement, values: dict[str, list[dict]], confidence: float = stats.CONFIDENCE) -> dict:
+    """The verdict on one statement: ``verdict`` (confirms, contradicts, consistent, cannot decide,
+    not run), the numbers it rests on, and ``needed`` (realisations per condition to decide)."""
+    scale, unit = SCALE.get(st.key, (1.0, ""))
+    a = _sample(values, st.a, st.key, st.transform)
+    out = {"statement": st, "n": [len(a)], "needed": None}
+    if st.kind == "value":
+        if len(a) < 2:
+            return out | {"verdict": "not run" if not a else "cannot decide", "detail": f"{len(a)} realisations"}
+        lo, hi = stats.t_interval(a, confidence)
+        out["detail"] = f"{st.a} {np.mean(a) * scale:.2f} [{lo * scale:.2f}, {hi * scale:.2f}] {unit}".rstrip()
+        out["verdict"] = "consistent" if lo * scale <= st.value <= hi * scale else "contradicts"
+        return out
+    b = _sample(values, st.b, st.key, st.transform)
+    out["n"] = [len(a), len(b)]
+    if len(a) < 2 or len(b) < 2:
+        return out | {"verdict": "not run" if not (a and b) else "cannot decide",
+                      "detail": f"{len(a)} and {len(b)} realisations"}
+    c = stats.compare(a, b, confidence)
+    lo, hi = c["interval"]
+    tag = "|" if st.transform == "abs" else ""
+    out["detail"] = (f"{tag}{st.a}{tag} - {tag}{st.b}{tag} = {c['difference'] * scale:+.2f} "
+                     f"[{lo * scale:+.2f}, {hi * scale:+.2f}] {unit}").rstrip()
+    if st.kind == "similar":
+        out["verdict"] = "contradicts" if c["separated"] else "consistent"
+    elif lo > 0:
+        out["verdict"] = "confirms"
+    elif hi < 0:
+        out["verdict"] = "contradicts"
+    else:
+        out["verdict"] = "cannot decide"
+        out["needed"] = c["needed"]
+    return out
+
+
+def judge_all(doc: dict) -> list[dict]:
+    return [judge(st, doc["observables"]) for st in STATEMENTS]
+
+
+def markdown(doc: dict) -> str:
+    """The statements table of a sweep document (``sweep.json``)."""
+    n = doc["realisations"]
+    lines = [f"{n} realisations per condition; 95 % intervals.", "",
+             "| seed | statement | ensemble | verdict |", "|---|---|---|---|"]
+    for r in judge_all(doc):
+        st = r["statement"]
+        verdict = r["verdict"] + (f" (about {r['needed']} realisations would decide)" if r.get("needed") else "")
+        lines.append(f"| {st.where} | {st.text} | {r['detail']} | {verdict} |")
+    return "\n".join(lines) + "\n"
+
+
+def load(folder: str | pathlib.Path) -> dict:
+    p = pathlib.Path(folder) / "sweep.json"
+    if not p.is_file():
+        raise FileNotFoundError(f"{folder} has no sweep.json: run 'python -m vortexfiber sweep --realisations N "
+                                f"--out {folder}' first")
+    return json.loads(p.read_text())
