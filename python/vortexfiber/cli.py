@@ -1,4 +1,5 @@
-"""Command line: ``python -m vortexfiber plugin-path | run SCRIPT | demo | scene | sweep | cfd | meshes | vtk FOLDER``.
+"""Command line: ``python -m vortexfiber plugin-path | run SCRIPT | demo | scene | run-scene FILE | sweep | cfd | meshes |
+vtk FOLDER``.
 
 Every argument is checked before anything is written; a bad one ends the command with one
 line ``vortexfiber <command>: error: ...`` and exit code 2 (argparse's convention). A failure
@@ -98,6 +99,15 @@ def main(argv: list[str] | None = None) -> int:
     p_scene.add_argument("--force", action="store_true",
                          help="use a non-empty --out: remove the older scene and run results in it first")
     p_scene.add_argument("--template", action="store_true", help="print the static in.nozzle and exit")
+    p_gen = sub.add_parser("run-scene", help="write and run a general scene from a TOML scene file (docs/scene.md)")
+    p_gen.add_argument("file", help="scene file (.toml)")
+    p_gen.add_argument("--out", default=None, help="output folder (new or empty; default <file stem>-run)")
+    p_gen.add_argument("--force", action="store_true",
+                       help="use a non-empty --out: remove the older scene's files in it first")
+    p_gen.add_argument("-np", type=_whole_number_at_least_1, default=1, help="MPI ranks (>= 1)")
+    p_gen.add_argument("--steps", type=_whole_number_at_least_1, default=None,
+                       help="steps to run (default: the scene's duration)")
+    p_gen.add_argument("--write-only", action="store_true", help="write the scene's files, do not run it")
     p_sweep = sub.add_parser("sweep", help="run the nozzle scene for several conditions, one process each")
     p_sweep.add_argument("--conditions", type=_conditions, default="ABCDEFG",
                          help="conditions to run, each once (default ABCDEFG)")
@@ -142,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     p_vtk.add_argument("--force", action="store_true", help="write into an --out that holds other files")
     args = parser.parse_args(argv)
     sub_parser = {"run": p_run, "demo": p_demo, "scene": p_scene, "sweep": p_sweep, "cfd": p_cfd,
-                  "meshes": p_mesh, "vtk": p_vtk}.get(args.cmd)
+                  "meshes": p_mesh, "vtk": p_vtk, "run-scene": p_gen}.get(args.cmd)
     try:
         return _command(args, sub_parser)
     except (ValueError, OSError, RuntimeError) as e:      # a failure while running: one clean message
@@ -193,6 +203,26 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         files = scene.write(args.out, sc, force=args.force)
         print(f"wrote {files.input}, {files.data}, {files.field}, {files.meshdir}/; run: cd {files.folder} && lmp -in "
               f"{files.input.name}")
+        return 0
+    if args.cmd == "run-scene":
+        from . import scene, scenefile
+
+        out = args.out or f"{pathlib.Path(args.file).stem}-run"
+        try:
+            sc = scenefile.load(args.file)
+            scene.check_folder(out, args.force)
+        except (ValueError, FileNotFoundError, FileExistsError) as e:
+            sub_parser.error(str(e))
+        try:
+            files = sc.write(out, force=args.force)
+        except (ValueError, FileNotFoundError) as e:     # placement, files: still before LAMMPS
+            sub_parser.error(str(e))
+        if args.write_only:
+            print(f"wrote {files.input}; run: cd {files.folder} && lmp -in {files.input.name}")
+            return 0
+        res = files.run(nsteps=args.steps, nprocs=args.np)
+        shown = ", ".join(f"{k} {v:.6g}" for k, v in res["outputs"].items())
+        print(f"{files.folder}: {res['step']} steps, {len(res['ids'])} beads; {shown}")
         return 0
     if args.cmd == "sweep":
         from .sweep import check_sweep, run_sweep

@@ -11,7 +11,7 @@ import warnings
 
 import numpy as np
 
-from . import analysis, geometry, plot, scene, vtkout
+from . import analysis, geometry, outputs, plot, scene, vtkout
 
 
 def thermo_table(log: str | pathlib.Path) -> dict[str, np.ndarray]:
@@ -35,6 +35,11 @@ def thermo_table(log: str | pathlib.Path) -> dict[str, np.ndarray]:
         return {}
     arr = np.array(rows, float).reshape(-1, len(head))
     return {name: arr[:, k] for k, name in enumerate(head)}
+
+
+def _last(thermo: dict[str, np.ndarray], column: str) -> int | None:
+    """The last value of a count column of the thermo table, or None without that column."""
+    return int(thermo[column][-1]) if column in thermo else None
 
 
 def spindle_entry_time(res, nozzle) -> float | None:
@@ -81,10 +86,11 @@ def analyse(folder: str | pathlib.Path, plots: bool = True) -> tuple[analysis.Fr
         "end_enters_spindle_s": entry,
         # the seed counts the twists before the end enters the spindle (Fig. 14, c-g)
         "twist_cycles_before_bore": int(res.n_cycles if entry is None else np.sum(res.cycles["end"] <= entry)),
-        "wall_impacts": int(thermo["f_wall"][-1]) if "f_wall" in thermo else None,
-        "wall_impacts_housing": int(thermo["f_wall[1]"][-1]) if "f_wall[1]" in thermo else None,
-        "wall_impacts_spindle": int(thermo["f_wall[5]"][-1]) if "f_wall[5]" in thermo else None,
-        "max_bead_reynolds": float(thermo["f_drag[7]"].max()) if "f_drag[7]" in thermo else None,
+        "wall_impacts": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts_total")),
+        "wall_impacts_housing": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts", 0, len(scene.WALLS))),
+        "wall_impacts_spindle": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts", 1, len(scene.WALLS))),
+        "max_bead_reynolds": (float(thermo[re_col].max())
+                              if (re_col := outputs.ref("drag", "cfd/drag", "max_reynolds")) in thermo else None),
         "wall_contact": analysis.wall_contact(u, nozzle, end_id=info["fiber"]["free_end_id"]),
         "field": info["field"]["kind"],
         "free_end": fe.summary(),

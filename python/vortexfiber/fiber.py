@@ -16,9 +16,11 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-COTTON_DENSITY = 1540.0  # kg/m^3, seed Table 1
-COTTON_DIAMETER = 20e-6  # m
-COTTON_MODULUS = 8e9  # Pa
+from .materials import COTTON
+
+COTTON_DENSITY = COTTON.density  # kg/m^3, seed Table 1
+COTTON_DIAMETER = COTTON.diameter  # m
+COTTON_MODULUS = COTTON.youngs  # Pa
 
 
 @dataclass
@@ -185,13 +187,16 @@ def hairpin(leg: float, radius: float, n_rods: int | None = None, rod_length: fl
 
 
 def write_data(path: str | pathlib.Path, fibers: Fiber | Iterable[Fiber], box: Sequence[float] | None = None,
-               margin: float = 1e-3, atom_type: int = 1, atom_types: int = 1) -> pathlib.Path:
+               margin: float = 1e-3, atom_type: int | Sequence[int] = 1, atom_types: int = 1) -> pathlib.Path:
     """Write a LAMMPS data file for ``atom_style bpm/sphere``: beads, one bond per rod, molecule
     id = fiber id (1, 2, ...). ``box`` is (xlo, xhi, ylo, yhi, zlo, zhi); the default is the
-    fibers' bounding box grown by ``margin``."""
+    fibers' bounding box grown by ``margin``. ``atom_type``: one type for all beads, or one per fiber."""
     fibers = [fibers] if isinstance(fibers, Fiber) else list(fibers)
     if not fibers:
         raise ValueError("write_data needs at least one fiber")
+    types = [atom_type] * len(fibers) if isinstance(atom_type, int) else list(atom_type)
+    if len(types) != len(fibers) or not all(1 <= t <= atom_types for t in types):
+        raise ValueError(f"atom_type must be one type or one per fiber, each in 1..{atom_types}, got {atom_type!r}")
     allpts = np.vstack([f.points for f in fibers])
     if box is None:
         lo, hi = allpts.min(axis=0) - margin, allpts.max(axis=0) + margin
@@ -210,11 +215,11 @@ def write_data(path: str | pathlib.Path, fibers: Fiber | Iterable[Fiber], box: S
              f"{box[0]:.17g} {box[1]:.17g} xlo xhi", f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
              f"{box[4]:.17g} {box[5]:.17g} zlo zhi", "", "Atoms # bpm/sphere", ""]
     atom_id, bonds, vel = 0, [], []
-    for mol, f in enumerate(fibers, start=1):
+    for mol, (f, atype) in enumerate(zip(fibers, types), start=1):
         first = atom_id + 1
         for p, rho in zip(f.points, f.bead_densities):
             atom_id += 1
-            lines.append(f"{atom_id} {mol} {atom_type} {f.diameter:.17g} {rho:.17g} "
+            lines.append(f"{atom_id} {mol} {atype} {f.diameter:.17g} {rho:.17g} "
                          f"{p[0]:.17g} {p[1]:.17g} {p[2]:.17g}")
         bonds += [(first + k, first + k + 1) for k in range(f.n_rods)]
         shape = (len(f.points), 3)

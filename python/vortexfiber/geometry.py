@@ -259,3 +259,26 @@ def write_plate(path: str | pathlib.Path, half: float = 1.0e-3, n: int = 4) -> p
     """A square plate z = 0 (metres), normal +z, 2 n^2 triangles: for input_scripts/in.bead_plate
     and in.fiber_plate."""
     return write_stl(path, plate(half, n), name="plate")
+
+
+def box_inside(bounds) -> np.ndarray:
+    """Triangles (12, 3, 3) of the six faces of the box (xlo, xhi, ylo, yhi, zlo, zhi), normals
+    pointing into the box: a closed container with the fluid inside (for ``fix wall/mesh``)."""
+    b = np.asarray(bounds, float).reshape(3, 2)
+    if not np.all(b[:, 1] > b[:, 0]):
+        raise ValueError(f"box bounds must be (xlo, xhi, ylo, yhi, zlo, zhi) with lo < hi, got {list(bounds)}")
+    tris = []
+    for d in range(3):
+        u, v = (d + 1) % 3, (d + 2) % 3
+        for side, inward in ((0, 1.0), (1, -1.0)):
+            corners = []
+            for cu, cv in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                p = np.empty(3)
+                p[d], p[u], p[v] = b[d, side], b[u, cu], b[v, cv]
+                corners.append(p)
+            a, bb, c, e = corners
+            pair = [[a, bb, c], [a, c, e]]
+            if np.cross(bb - a, c - a)[d] * inward < 0:     # turn both so the normal points inwards
+                pair = [[a, c, bb], [a, e, c]]
+            tris += pair
+    return np.array(tris, float)

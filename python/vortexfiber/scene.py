@@ -35,7 +35,7 @@ from typing import Sequence
 import numpy as np
 
 from . import fiber as vf_fiber
-from . import geometry
+from . import geometry, outputs
 from .field import AIR_DENSITY, AIR_VISCOSITY, NozzleSurrogate, from_function
 from .field.grid import Grid
 
@@ -53,6 +53,13 @@ STABLE_STEP_FACTOR = 0.85
 STRAIN_LIMIT = 0.05
 SPEED_LIMIT = 1000.0
 DUMP_COLUMNS = "id mol type diameter mass x y z vx vy vz omegax omegay omegaz fx fy fz"
+# the fix outputs in the thermo columns (vortexfiber.outputs; walls: 0 housing, 1 spindle)
+WALLS = ("housing", "spindle")
+THERMO_OUTPUTS = " ".join(
+    [outputs.ref("br", "beadrod", n) for n in ("energy", "dt_stable", "dt_stable_bending")]
+    + [outputs.ref("drag", "cfd/drag", n) for n in ("force_x", "force_y", "force_z", "max_reynolds")]
+    + [outputs.ref("wall", "wall/mesh", "impacts_total")]
+    + [outputs.ref("wall", "wall/mesh", "impacts", w, len(WALLS)) for w in range(len(WALLS))])
 
 
 # ------------------------------------------------------------------------------ fluid domain
@@ -399,12 +406,12 @@ fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm m
 dump traj all custom ${dumpevery} ${dumpfile} DUMP_COLUMNS
 dump_modify traj sort id format float %.9g
 timestep ${dt}
-thermo_style custom step time f_br f_br[5] f_br[6] f_drag[1] f_drag[2] f_drag[3] f_drag[7] f_wall f_wall[1] f_wall[5] v_endx v_endy v_endz v_endv
+thermo_style custom step time THERMO_OUTPUTS v_endx v_endy v_endz v_endv
 thermo_modify format float %.6g norm no
 thermo ${thermoevery}
 run ${nsteps}
 print "NOZZLE_SCENE_DONE steps ${nsteps} impacts $(f_wall) free end at $(v_endx:%.6g) $(v_endy:%.6g) $(v_endz:%.6g) m"
-""".replace("DUMP_COLUMNS", DUMP_COLUMNS)
+""".replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS)
 
 
 def default_variables() -> dict[str, object]:
@@ -590,12 +597,12 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
         v = np.asarray(lmp.numpy.extract_atom("v"))[:n][order].copy()
         res = {
             "x": x, "v": v, "step": int(lmp.get_thermo("step")), "time": float(lmp.get_thermo("time")),
-            "impacts": float(lmp.extract_fix("wall", 0, 0)),
-            "impacts_housing": float(lmp.extract_fix("wall", 0, 1, 0)),
-            "impacts_spindle": float(lmp.extract_fix("wall", 0, 1, 4)),
-            "stable_step": float(lmp.extract_fix("br", 0, 1, 4)),            # the step fix beadrod accepts
-            "stable_step_bending": float(lmp.extract_fix("br", 0, 1, 5)),    # of the bending springs alone
-            "max_reynolds": float(lmp.extract_fix("drag", 0, 1, 6)),
+            "impacts": outputs.extract(lmp, "wall", "wall/mesh", "impacts_total"),
+            "impacts_housing": outputs.extract(lmp, "wall", "wall/mesh", "impacts", 0, len(WALLS)),
+            "impacts_spindle": outputs.extract(lmp, "wall", "wall/mesh", "impacts", 1, len(WALLS)),
+            "stable_step": outputs.extract(lmp, "br", "beadrod", "dt_stable"),     # the step fix beadrod accepts
+            "stable_step_bending": outputs.extract(lmp, "br", "beadrod", "dt_stable_bending"),  # bending alone
+            "max_reynolds": outputs.extract(lmp, "drag", "cfd/drag", "max_reynolds"),
         }
     finally:
         lmp.close()

@@ -74,3 +74,57 @@ def read_stl(path: str | pathlib.Path) -> np.ndarray:
     if len(verts) % 3 or any(len(v) != 3 for v in verts):
         raise ValueError(f"STL file {path}: {len(verts)} ASCII vertices, not a whole number of triangles")
     return np.asarray(verts, float).reshape(-1, 3, 3)
+
+
+def closest_points(tris, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each point (M, 3): the squared distance to every triangle (M, n) and the closest points
+    on them (M, n, 3) (regions of the triangle: face, edges, vertices)."""
+    t = np.asarray(tris, float)
+    p = np.asarray(points, float)[:, None, :]
+    a, b, c = t[None, :, 0], t[None, :, 1], t[None, :, 2]
+    ab, ac, ap = b - a, c - a, p - a
+    dot = lambda u, v: np.sum(u * v, axis=-1)  # noqa: E731
+    d1, d2 = dot(ab, ap), dot(ac, ap)
+    bp, cp = p - b, p - c
+    d3, d4, d5, d6 = dot(ab, bp), dot(ac, bp), dot(ab, cp), dot(ac, cp)
+    va, vb, vc = d3 * d6 - d5 * d4, d5 * d2 - d1 * d6, d1 * d4 - d3 * d2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        denom = va + vb + vc
+        v_in, w_in = vb / denom, vc / denom                      # inside the face
+        q = a + v_in[..., None] * ab + w_in[..., None] * ac
+        cases = [                                                # (condition, closest point), last wins
+            ((va <= 0) & (d4 - d3 >= 0) & (d5 - d6 >= 0),         # edge bc
+             b + ((d4 - d3) / ((d4 - d3) + (d5 - d6)))[..., None] * (c - b)),
+            ((vb <= 0) & (d2 >= 0) & (d6 <= 0), a + (d2 / (d2 - d6))[..., None] * ac),   # edge ac
+            ((vc <= 0) & (d1 >= 0) & (d3 <= 0), a + (d1 / (d1 - d3))[..., None] * ab),   # edge ab
+            ((d6 >= 0) & (d5 <= d6), np.broadcast_to(c, q.shape)),                          # vertex c
+            ((d3 >= 0) & (d4 <= d3), np.broadcast_to(b, q.shape)),                          # vertex b
+            ((d1 <= 0) & (d2 <= 0), np.broadcast_to(a, q.shape)),                           # vertex a
+        ]
+    for cond, val in cases:
+        q = np.where(cond[..., None], val, q)
+    return np.sum((p - q) ** 2, axis=-1), q
+
+
+def wall_clearance(tris, points: np.ndarray, chunk: int = 256) -> tuple[np.ndarray, np.ndarray]:
+    """Distance of each point (M, 3) to the triangles and whether it lies behind them (on the side
+    away from the normals, which point into the fluid): the side of the nearest face, or at an edge
+    or vertex of the mean normal of all equally near triangles, as ``fix wall/mesh check yes``
+    decides it. Returns (distance (M,), behind (M,) bool)."""
+    t = np.asarray(tris, float).reshape(-1, 3, 3)
+    n = normals(t)
+    pts = np.atleast_2d(np.asarray(points, float))
+    dist, behind = np.empty(len(pts)), np.zeros(len(pts), bool)
+    for s in range(0, len(pts), chunk):
+        p = pts[s:s + chunk]
+        d2, q = closest_points(t, p)
+        k = np.argmin(d2, axis=1)
+        d = np.sqrt(d2[np.arange(len(p)), k])
+        near = np.sqrt(d2) <= d[:, None] * (1 + 1e-9) + 1e-15
+        nsum = near.astype(float) @ n
+        g = p - q[np.arange(len(p)), k]
+        dist[s:s + chunk] = d
+        side = np.sum(g * nsum, axis=1)
+        # equally near triangles all round (a point on the axis of a faceted tube): no side
+        behind[s:s + chunk] = side < -1e-9 * d * np.maximum(1.0, near.sum(axis=1))
+    return dist, behind

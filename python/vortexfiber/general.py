@@ -1,0 +1,830 @@
+"""A general scene (docs/scene.md): walls, a flow field, fibers with materials and held ends,
+gravity, a time step and outputs, written as one readable LAMMPS input with its data file, field
+grid and wall STLs. The same scene is a TOML file (:mod:`vortexfiber.scenefile`,
+``python -m vortexfiber run-scene FILE``).
+
+Everything is checked before LAMMPS starts: files, materials, and that no bead starts inside or
+overlapping a wall, outside the field grid or in a solid cell of its mask. SI units throughout.
+"""
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+from dataclasses import asdict, dataclass
+from dataclasses import field as dc_field
+from typing import Sequence
+
+import numpy as np
+
+from . import fiber as vf_fiber
+from . import geometry, materials, outputs, stl
+from .field import AIR_DENSITY, AIR_VISCOSITY, from_function
+from .field.grid import Grid
+from .scene import DUMP_COLUMNS, SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, check_folder, clear_outputs
+
+UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
+WALL_MODELS = ("impulse", "hertz")
+DRAG_LAWS = ("paper", "stokes", "stokes/rft", "cotton", "sphere")
+TORQUES = ("no", "stokes", "lukerchenko")
+OUTSIDE = ("error", "still", "free")
+FIELD_TYPES = ("uniform", "linear", "grid", "cfd")
+HOLDS = ("free", "clamped", "drawn")
+LAYOUTS = ("single", "random", "sliver")
+# builder of each shape and the parameters it takes (besides diameter and density)
+SHAPES = {
+    "straight": ("length", "n_rods", "rod_length"),
+    "arc": ("radius", "angle", "n_rods"),
+    "crimped": ("length", "amplitude", "wavelength", "n_rods", "rod_length"),
+    "helix": ("length", "amplitude", "wavelength", "n_rods", "rod_length"),
+    "polyline": ("vertices", "n_rods", "rod_length"),
+    "hairpin": ("leg", "radius", "n_rods", "rod_length"),
+}
+SHAPE_PARAMS = sorted({p for ps in SHAPES.values() for p in ps})
+PLACEMENT_TRIES = 500
+# what Scene.write(force=True) removes before writing
+OUTPUTS = ("in.scene", "fibers.data", "field.vtk", "walls", "general_scene.json", "fibers.dump", "final.dump", "log.lammps*")
+
+
+def _vec(value, name: str, n: int = 3) -> np.ndarray:
+    a = np.asarray(value, float)
+    if a.shape != (n,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be {n} finite numbers, got {value!r}")
+    return a
+
+
+def _positive(value, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not (0 < value < math.inf):
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    return float(value)
+
+
+def _choice(value, choices: Sequence[str], name: str) -> str:
+    if value not in choices:
+        raise ValueError(f"{name} {value!r} is not one of {', '.join(choices)}{materials.closest(value, choices)}")
+    return value
+
+
+def _bounds(value, name: str) -> np.ndarray:
+    b = _vec(value, name, 6)
+    if not np.all(b[1::2] > b[0::2]):
+        raise ValueError(f"{name} must be (xlo, xhi, ylo, yhi, zlo, zhi) with lo < hi, got {list(value)}")
+    return b
+
+
+def _resolve(base: pathlib.Path, path, what: str) -> pathlib.Path:
+    p = pathlib.Path(path)
+    p = p if p.is_absolute() else base / p
+    if not p.is_file():
+        raise FileNotFoundError(f"{what}: file {path} not found (looked for {p})")
+    return p
+
+
+# ------------------------------------------------------------------------------ walls
+@dataclass
+class Wall:
+    """One wall: an STL file (``file``, in ``units``, moved by ``offset`` metres) or the inner
+    faces of a box (``box``, metres, fluid inside); its contact keywords of ``fix wall/mesh``.
+    Walls do not move (the fix has no wall motion)."""
+
+    name: str
+    file: str | None = None
+    box: Sequence[float] | None = None
+    units: str = "m"
+    offset: Sequence[float] = (0.0, 0.0, 0.0)
+    friction: float = 0.3
+    model: str = "impulse"
+    wall_modulus: Sequence[float] | None = None    # (E, nu) of the wall; default the fix's 320e9 0.22
+    vy: str = "sphere"
+    core: float | None = None                       # hertz only: hard-core radius fraction
+    rods: bool = True
+
+    def check(self) -> None:
+        where = f"wall {self.name!r}"
+        if not isinstance(self.name, str) or not self.name.isidentifier():
+            raise ValueError(f"wall name must be a word of letters, digits and _, got {self.name!r}")
+        if (self.file is None) == (self.box is None):
+            raise ValueError(f"{where}: give either file (an STL) or box (xlo, xhi, ylo, yhi, zlo, zhi)")
+        _choice(self.units, tuple(UNITS), f"{where} units")
+        _vec(self.offset, f"{where} offset")
+        if isinstance(self.friction, bool) or not isinstance(self.friction, (int, float)) or not self.friction >= 0:
+            raise ValueError(f"{where} friction must be a number >= 0, got {self.friction!r}")
+        _choice(self.model, WALL_MODELS, f"{where} model")
+        _choice(self.vy, ("sphere", "mass"), f"{where} vy")
+        if self.wall_modulus is not None:
+            e, nu = _vec(self.wall_modulus, f"{where} wall_modulus (E, nu)", 2)
+            _positive(e, f"{where} wall_modulus E")
+            if not -1 < nu <= 0.5:
+                raise ValueError(f"{where} wall_modulus nu must be in (-1, 0.5], got {nu}")
+        if self.core is not None:
+            if self.model != "hertz":
+                raise ValueError(f"{where}: core is a keyword of model hertz only")
+            if not 0 < self.core < 1:
+                raise ValueError(f"{where} core must be in (0, 1), got {self.core!r}")
+        if not isinstance(self.rods, bool):
+            raise ValueError(f"{where} rods must be true or false, got {self.rods!r}")
+
+    def triangles(self, base: pathlib.Path) -> np.ndarray:
+        """The wall's triangles in metres, in the scene's frame."""
+        if self.box is not None:
+            return geometry.box_inside(_bounds(self.box, f"wall {self.name!r} box")) + _vec(self.offset, "offset")
+        path = _resolve(base, self.file, f"wall {self.name!r}")
+        try:
+            tris = stl.read_stl(path)
+        except ValueError as e:
+            raise ValueError(f"wall {self.name!r}: {e}") from None
+        return tris * UNITS[self.units] + np.asarray(self.offset, float)
+
+    def keywords(self, material: materials.Material) -> str:
+        """The contact keywords of its fix wall/mesh (the bead's restitution data from the material)."""
+        words = [f"model {self.model}", f"friction {self.friction:g}", f"vy {self.vy}",
+                 f"bead {material.youngs:g} {material.poisson:g} {material.yield_strength:g} {material.density:g}"]
+        if self.wall_modulus is not None:
+            words.append("wall {:g} {:g}".format(*self.wall_modulus))
+        if self.core is not None:
+            words.append(f"core {self.core:g}")
+        if not self.rods:
+            words.append("rods no")
+        return " ".join(words)
+
+
+# ------------------------------------------------------------------------------ field
+@dataclass
+class Field:
+    """The gas flow for ``fix cfd/drag``.
+
+    ``type``: ``uniform`` (``velocity``), ``linear`` (``velocity`` + ``gradient`` . (x - ``origin``),
+    gradient[i][j] = du_i/dx_j) on a grid over ``bounds`` with ``spacing``; ``grid`` (a field grid
+    .vtk, ``file``); ``cfd`` (a CFD export, ``file``: Fluent ASCII, CSV, VTU..., resampled onto a
+    grid of ``spacing`` over ``bounds``, default the export's extent). Files are in ``length_scale``
+    metres per unit and placed by ``offset`` (m): x_scene = length_scale x_file + offset."""
+
+    type: str = "uniform"
+    velocity: Sequence[float] = (0.0, 0.0, 0.0)
+    gradient: Sequence[Sequence[float]] | None = None
+    origin: Sequence[float] = (0.0, 0.0, 0.0)
+    bounds: Sequence[float] | None = None
+    spacing: float | None = None
+    file: str | None = None
+    length_scale: float = 1.0
+    offset: Sequence[float] = (0.0, 0.0, 0.0)
+    density: float = AIR_DENSITY
+    viscosity: float = AIR_VISCOSITY
+    drag: str = "paper"
+    torque: str = "lukerchenko"
+    outside: str = "error"
+
+    def check(self) -> None:
+        _choice(self.type, FIELD_TYPES, "field type")
+        for name, choices in (("drag", DRAG_LAWS), ("torque", TORQUES), ("outside", OUTSIDE)):
+            _choice(getattr(self, name), choices, f"field {name}")
+        _vec(self.velocity, "field velocity")
+        _vec(self.offset, "field offset")
+        _positive(self.length_scale, "field length_scale")
+        _positive(self.density, "field density")
+        _positive(self.viscosity, "field viscosity")
+        if self.spacing is not None:
+            _positive(self.spacing, "field spacing")
+        if self.bounds is not None:
+            _bounds(self.bounds, "field bounds")
+        if self.type in ("grid", "cfd") and self.file is None:
+            raise ValueError(f"field type {self.type!r} needs file")
+        if self.type in ("uniform", "linear") and self.file is not None:
+            raise ValueError(f"field type {self.type!r} takes no file (type 'grid' or 'cfd' reads one)")
+        if self.type == "linear":
+            g = np.asarray(self.gradient if self.gradient is not None else [], float)
+            if g.shape != (3, 3) or not np.all(np.isfinite(g)):
+                raise ValueError(f"field type 'linear' needs gradient, 3 rows of 3 numbers (du_i/dx_j), "
+                                 f"got {self.gradient!r}")
+            _vec(self.origin, "field origin")
+        elif self.gradient is not None:
+            raise ValueError(f"field gradient is for type 'linear', not {self.type!r}")
+
+    def grid(self, base: pathlib.Path, default_bounds: np.ndarray) -> Grid:
+        """The field grid in the scene's frame."""
+        from .field import read, read_vtk, resample
+        from .field.sources import Source
+
+        offset = np.asarray(self.offset, float)
+        if self.type in ("uniform", "linear"):
+            h = self.spacing or 2e-4
+            b = _bounds(self.bounds, "field bounds") if self.bounds is not None else default_bounds
+            u0, x0 = np.asarray(self.velocity, float), np.asarray(self.origin, float)
+            g = np.zeros((3, 3)) if self.gradient is None else np.asarray(self.gradient, float)
+            return from_function(lambda p: u0 + (p - x0) @ g.T, b, h, self.density, self.viscosity)
+        path = _resolve(base, self.file, f"field {self.type}")
+        if self.type == "grid":
+            g0 = read_vtk(path)
+            same = self.length_scale == 1.0
+            return Grid(g0.origin * self.length_scale + offset, g0.spacing * self.length_scale, g0.velocity,
+                        g0.density, g0.viscosity, g0.omega if same else None, g0.mask, dict(g0.meta), dict(g0.extra))
+        src = read(path)
+        src = Source(src.points * self.length_scale + offset, src.velocity, src.density, src.viscosity, src.tets,
+                     src.name, src.extra, src.cell_values)
+        return resample(src, self.spacing, self.bounds, density=self.density, viscosity=self.viscosity)
+
+
+# ------------------------------------------------------------------------------ fibers
+@dataclass
+class End:
+    """What holds a fiber end: ``free``; ``clamped`` (its ``beads`` end beads fixed in place);
+    ``drawn`` (its ``beads`` end beads moved at ``velocity``, m/s, as the yarn draws the nozzle
+    scene's head)."""
+
+    hold: str = "free"
+    beads: int = 2
+    velocity: Sequence[float] = (0.0, 0.0, 0.0)
+
+    def check(self, where: str) -> None:
+        _choice(self.hold, HOLDS, f"{where} hold")
+        if isinstance(self.beads, bool) or not isinstance(self.beads, int) or self.beads < 1:
+            raise ValueError(f"{where} beads must be a whole number >= 1, got {self.beads!r}")
+        _vec(self.velocity, f"{where} velocity")
+        if self.hold != "drawn" and np.any(np.asarray(self.velocity, float) != 0):
+            raise ValueError(f"{where}: velocity is for hold 'drawn', not {self.hold!r}")
+
+
+def _end(value) -> End:
+    if isinstance(value, End):
+        return value
+    if isinstance(value, str):
+        return End(hold=value)
+    if isinstance(value, dict):
+        return End(**value)
+    raise ValueError(f"a fiber end is 'free', 'clamped', 'drawn' or a table {{hold, beads, velocity}}, got {value!r}")
+
+
+def _rotation_from_x(d: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking +x to the unit vector d."""
+    x = np.array([1.0, 0.0, 0.0])
+    v, c = np.cross(x, d), float(np.dot(x, d))
+    if c < -1 + 1e-12:
+        return np.diag([-1.0, -1.0, 1.0])       # half a turn about z
+    k = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+    return np.eye(3) + k + k @ k / (1 + c)
+
+
+@dataclass
+class FiberSet:
+    """One fiber, or several alike (``layout``), built by :mod:`vortexfiber.fiber`.
+
+    ``shape`` and its parameters (:data:`SHAPES`: straight length; arc radius, angle (radians);
+    crimped/helix length, amplitude, wavelength; polyline vertices; hairpin leg, radius; and the
+    rods: n_rods or rod_length), built in the builder's frame, then turned so its +x goes along
+    ``direction`` and moved so its origin is at ``position``. Layouts: ``single``; ``random``
+    (``count`` fibers, centres uniform in the box ``region``, orientations uniformly random,
+    drawn with ``seed``, none touching a wall or another); ``sliver`` (``count`` parallel copies
+    ``spacing`` apart along ``across``, centred on the single fiber). The material is a name
+    (``material``) with any of diameter, density, youngs, poisson, yield_strength overridden."""
+
+    shape: str = "straight"
+    length: float | None = None
+    n_rods: int | None = None
+    rod_length: float | None = None
+    radius: float | None = None
+    angle: float | None = None
+    amplitude: float | None = None
+    wavelength: float | None = None
+    vertices: Sequence[Sequence[float]] | None = None
+    leg: float | None = None
+    material: str = "cotton"
+    diameter: float | None = None
+    density: float | None = None
+    youngs: float | None = None
+    poisson: float | None = None
+    yield_strength: float | None = None
+    position: Sequence[float] = (0.0, 0.0, 0.0)
+    direction: Sequence[float] = (1.0, 0.0, 0.0)
+    velocity: Sequence[float] = (0.0, 0.0, 0.0)
+    layout: str = "single"
+    count: int = 1
+    region: Sequence[float] | None = None
+    seed: int = 0
+    spacing: float | None = None
+    across: Sequence[float] | None = None
+    first_end: End | str | dict = "free"
+    last_end: End | str | dict = "free"
+
+    def check(self, where: str) -> None:
+        _choice(self.shape, tuple(SHAPES), f"{where} shape")
+        given = [p for p in SHAPE_PARAMS if getattr(self, p) is not None]
+        wrong = [p for p in given if p not in SHAPES[self.shape]]
+        if wrong:
+            raise ValueError(f"{where}: {', '.join(wrong)} is not a parameter of shape {self.shape!r} (its "
+                             f"parameters: {', '.join(SHAPES[self.shape])})")
+        _vec(self.position, f"{where} position")
+        if not np.linalg.norm(_vec(self.direction, f"{where} direction")) > 0:
+            raise ValueError(f"{where} direction must not be zero")
+        _vec(self.velocity, f"{where} velocity")
+        _choice(self.layout, LAYOUTS, f"{where} layout")
+        if isinstance(self.count, bool) or not isinstance(self.count, int) or self.count < 1:
+            raise ValueError(f"{where} count must be a whole number >= 1, got {self.count!r}")
+        if self.layout == "single" and self.count != 1:
+            raise ValueError(f"{where}: count {self.count} needs layout 'random' or 'sliver'")
+        if self.layout == "random" and self.region is None:
+            raise ValueError(f"{where}: layout 'random' needs region (xlo, xhi, ylo, yhi, zlo, zhi)")
+        if self.region is not None:
+            if self.layout != "random":
+                raise ValueError(f"{where}: region is for layout 'random'")
+            _bounds(self.region, f"{where} region")
+        if self.layout == "sliver":
+            if self.spacing is None:
+                raise ValueError(f"{where}: layout 'sliver' needs spacing (m) between the fibers")
+            _positive(self.spacing, f"{where} spacing")
+        elif self.spacing is not None or self.across is not None:
+            raise ValueError(f"{where}: spacing and across are for layout 'sliver'")
+        self.first_end, self.last_end = _end(self.first_end), _end(self.last_end)
+        self.first_end.check(f"{where} first_end")
+        self.last_end.check(f"{where} last_end")
+
+    def material_of(self, extra: dict[str, materials.Material]) -> materials.Material:
+        base = materials.get(self.material, extra)
+        over = {k: getattr(self, k) for k in ("diameter", "density", "youngs", "poisson", "yield_strength")
+                if getattr(self, k) is not None}
+        return materials.Material(**{**asdict(base), **over})
+
+    def template(self, mat: materials.Material) -> vf_fiber.Fiber:
+        """The fiber in its builder's frame."""
+        kw = {p: getattr(self, p) for p in SHAPES[self.shape] if getattr(self, p) is not None}
+        kw.update(diameter=mat.diameter, density=mat.density)
+        builder = {"straight": vf_fiber.straight, "arc": vf_fiber.arc, "crimped": vf_fiber.crimped,
+                   "helix": lambda **k: vf_fiber.crimped(helix=True, **k), "polyline": vf_fiber.polyline,
+                   "hairpin": vf_fiber.hairpin}[self.shape]
+        try:
+            return builder(**kw)
+        except TypeError as e:     # a required parameter missing
+            raise ValueError(f"shape {self.shape!r} needs {', '.join(SHAPES[self.shape])} "
+                             f"(n_rods or rod_length): {e}") from None
+
+    def build(self, mat: materials.Material, accept=None) -> list[vf_fiber.Fiber]:
+        """The fibers of the set; ``accept(points)`` (random layout) refuses a placement by returning
+        False."""
+        f0 = self.template(mat)
+        d = np.asarray(self.direction, float)
+        rot = _rotation_from_x(d / np.linalg.norm(d))
+        pos = np.asarray(self.position, float)
+        if self.layout == "random":
+            from scipy.spatial.transform import Rotation
+
+            rng = np.random.default_rng(self.seed)
+            centred = f0.points - f0.points.mean(axis=0)
+            b = np.asarray(self.region, float).reshape(3, 2)
+            out = []
+            for k in range(self.count):
+                for _ in range(PLACEMENT_TRIES):
+                    r = Rotation.random(random_state=rng).as_matrix()
+                    p = centred @ r.T + rng.uniform(b[:, 0], b[:, 1])
+                    if np.all((p >= b[:, 0]) & (p <= b[:, 1])) and (accept is None or accept(p)):
+                        break
+                else:
+                    raise ValueError(f"could not place fiber {k + 1} of {self.count} in region {list(self.region)} "
+                                     f"in {PLACEMENT_TRIES} tries (inside the region, clear of the walls and of "
+                                     f"the other fibers): make the region larger or the fibers fewer or shorter")
+                out.append(p)
+        else:
+            p = f0.points @ rot.T + pos
+            out = [p]
+            if self.layout == "sliver":
+                a = self.across
+                if a is None:      # any direction normal to the fiber's chord
+                    chord = p[-1] - p[0] if np.linalg.norm(p[-1] - p[0]) > 0 else rot[:, 0]
+                    a = np.cross(chord, [0.0, 0.0, 1.0])
+                    if np.linalg.norm(a) < 1e-9 * np.linalg.norm(chord):
+                        a = np.cross(chord, [0.0, 1.0, 0.0])
+                a = _vec(a, "across")
+                if not np.linalg.norm(a) > 0:
+                    raise ValueError("sliver across must not be zero")
+                a = a / np.linalg.norm(a)
+                shifts = (np.arange(self.count) - (self.count - 1) / 2) * self.spacing
+                out = [p + s * a for s in shifts]
+        fibs = []
+        for p in out:
+            f = vf_fiber.Fiber(p, mat.diameter, mat.density)
+            if np.any(np.asarray(self.velocity, float) != 0):
+                f.velocity = np.asarray(self.velocity, float)
+            fibs.append(f)
+        return fibs
+
+
+def _placement_test(wall_tris, clear_of, diameter: float):
+    """A test for random placement: clear of every wall and of the beads placed so far."""
+    def accept(p: np.ndarray) -> bool:
+        for tris in wall_tris:
+            dist, behind = stl.wall_clearance(tris, p)
+            if np.any(behind) or np.any(dist < diameter):
+                return False
+        if clear_of:
+            from scipy.spatial import cKDTree
+
+            d, _ = cKDTree(np.vstack(clear_of)).query(p)
+            if np.any(d < 2 * diameter):
+                return False
+        return True
+    return accept
+
+
+# ------------------------------------------------------------------------------ the scene
+@dataclass
+class Scene:
+    """A general scene (docs/scene.md). Relative file names are taken from ``base``."""
+
+    fibers: list[FiberSet]
+    walls: list[Wall] = dc_field(default_factory=list)
+    field: Field | None = None
+    materials: dict[str, materials.Material] = dc_field(default_factory=dict)
+    gravity: Sequence[float] = (0.0, 0.0, 0.0)
+    duration: float = 1e-5                  # simulated time (s)
+    timestep: float | None = None           # default: dt_factor x the stable step estimate
+    dt_factor: float = 0.8
+    dtcheck: str = "error"
+    strain_max: float = STRAIN_LIMIT
+    speed_max: float = SPEED_LIMIT
+    dump_interval: float | None = None      # s between dump frames (default: 20 frames)
+    thermo_interval: float | None = None    # s between thermo lines (default: 20 lines)
+    thermo: Sequence[str] = ()              # extra outputs by name (vortexfiber.outputs)
+    fiber_contact: bool = False             # bead-bead contact between fibers (pair_style granular)
+    contact_restitution: float = 0.5
+    contact_friction: float = 0.3
+    name: str = "scene"
+    base: str | pathlib.Path = "."
+
+    # ------------------------------------------------------------ checks and derived values
+    def check(self) -> None:
+        """Check every parameter (no file is read here)."""
+        if not self.fibers:
+            raise ValueError("a scene needs at least one fiber")
+        self.fibers = [f if isinstance(f, FiberSet) else FiberSet(**f) for f in self.fibers]
+        self.walls = [w if isinstance(w, Wall) else Wall(**w) for w in self.walls]
+        if isinstance(self.field, dict):
+            self.field = Field(**self.field)
+        self.materials = {k: m if isinstance(m, materials.Material) else materials.Material(**m)
+                          for k, m in self.materials.items()}
+        for k, f in enumerate(self.fibers, start=1):
+            f.check(f"fiber set {k}")
+            f.material_of(self.materials)
+        names = [w.name for w in self.walls]
+        for w in self.walls:
+            w.check()
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"wall names must differ: {', '.join(dup)} given twice")
+        if self.field is not None:
+            self.field.check()
+        _vec(self.gravity, "gravity")
+        _positive(self.duration, "duration")
+        if self.timestep is not None:
+            _positive(self.timestep, "timestep")
+        if not 0 < self.dt_factor <= 1:
+            raise ValueError(f"dt_factor must be in (0, 1] (of the stable step estimate), got {self.dt_factor!r}")
+        _choice(self.dtcheck, ("error", "warn", "auto"), "dtcheck")
+        if not 0 < self.strain_max < 1:
+            raise ValueError(f"strain_max must be a rod strain in (0, 1), got {self.strain_max!r}")
+        _positive(self.speed_max, "speed_max")
+        for name in ("dump_interval", "thermo_interval"):
+            if getattr(self, name) is not None:
+                _positive(getattr(self, name), name)
+        if not 0 < self.contact_restitution <= 1:
+            raise ValueError(f"contact_restitution must be in (0, 1], got {self.contact_restitution!r}")
+        if not self.contact_friction >= 0:
+            raise ValueError(f"contact_friction must be >= 0, got {self.contact_friction!r}")
+        if self.fiber_contact and sum(f.count for f in self.fibers) < 2:
+            raise ValueError("fiber_contact (bead-bead contact between fibers) needs at least two fibers")
+        if not (isinstance(self.name, str) and self.name.replace("-", "_").isidentifier()):
+            raise ValueError(f"scene name must be a word (letters, digits, _ and -), got {self.name!r}")
+
+    def build(self) -> dict:
+        """Check the scene and make its parts: walls (metres), fibers, field grid. Raises a
+        ValueError naming the fiber and bead that starts in a wall or outside the field."""
+        self.check()
+        base = pathlib.Path(self.base)
+        walls = [w.triangles(base) for w in self.walls]
+        fibers, mats, sets = [], [], []
+        for k, fs in enumerate(self.fibers, start=1):
+            mat = fs.material_of(self.materials)
+            accept = _placement_test(walls, [f.points for f in fibers], mat.diameter) \
+                if fs.layout == "random" else None
+            for f in fs.build(mat, accept):
+                fibers.append(f)
+                mats.append(mat)
+                sets.append(k)
+                if accept is not None:
+                    accept = _placement_test(walls, [g.points for g in fibers], mat.diameter)
+        for n, (f, fs) in enumerate(zip(fibers, sets), start=1):
+            held = self.fibers[fs - 1].first_end, self.fibers[fs - 1].last_end
+            used = sum(e.beads for e in held if e.hold != "free")
+            if used > len(f.points):
+                raise ValueError(f"fiber {n} (fiber set {fs}) has {len(f.points)} beads, its held ends {used}")
+        for w, tris in zip(self.walls, walls):
+            for n, f in enumerate(fibers, start=1):
+                dist, behind = stl.wall_clearance(tris, f.points)
+                bad = np.flatnonzero(behind | (dist < 0.5 * f.diameter * (1 - 1e-9)))
+                if len(bad):
+                    b = int(bad[0])
+                    why = "behind its triangles (inside the solid; normals point into the fluid)" if behind[b] \
+                        else f"overlapping it (distance {dist[b]:.6g} m < bead radius {0.5 * f.diameter:.6g} m)"
+                    raise ValueError(f"fiber {n} (fiber set {sets[n - 1]}) bead {b + 1} at {f.points[b].tolist()} "
+                                     f"starts inside wall {w.name!r}: {why}")
+        allpts = np.vstack([f.points for f in fibers])
+        grid = None
+        if self.field is not None:
+            pts = [allpts] + [t.reshape(-1, 3) for t in walls]
+            lo, hi = np.min([p.min(axis=0) for p in pts], axis=0), np.max([p.max(axis=0) for p in pts], axis=0)
+            margin = 2 * (self.field.spacing or 2e-4)
+            grid = self.field.grid(base, np.column_stack([lo - margin, hi + margin]).ravel())
+            for n, f in enumerate(fibers, start=1):
+                s = grid.sample(f.points)
+                out = np.flatnonzero(np.isnan(s["velocity"][:, 0]))
+                solid = np.flatnonzero(s["mask"] < 0.5) if "mask" in s else np.array([], int)
+                if len(out) or len(solid):
+                    b = int(out[0]) if len(out) else int(solid[0])
+                    why = (f"outside the field grid {np.round(grid.bounds, 9).tolist()}" if len(out)
+                           else "in a solid cell of the field's mask (mask < 0.5)")
+                    raise ValueError(f"fiber {n} (fiber set {sets[n - 1]}) bead {b + 1} at {f.points[b].tolist()} "
+                                     f"lies {why}")
+        return {"walls": walls, "fibers": fibers, "materials": mats, "sets": sets, "grid": grid}
+
+    def stable_step(self, fibers: Sequence[vf_fiber.Fiber], mats: Sequence[materials.Material]) -> float:
+        """Estimate of fix beadrod's stable step for the stiffest fiber (as NozzleScene.stable_step)."""
+        return min(STABLE_STEP_FACTOR * float(f.rod_lengths.min()) * math.sqrt(m.density / m.youngs)
+                   for f, m in zip(fibers, mats))
+
+    def dt(self, fibers, mats) -> float:
+        return self.timestep if self.timestep else float(f"{self.dt_factor * self.stable_step(fibers, mats):.3g}")
+
+    # ------------------------------------------------------------ writing
+    def write(self, out: str | pathlib.Path, force: bool = False) -> "SceneFiles":
+        """Check the scene, then write in.scene, fibers.data, field.vtk, walls/*.stl and general_scene.json
+        into ``out`` (new or empty; ``force`` removes an older scene's files first)."""
+        parts = self.build()
+        fibers, mats, sets = parts["fibers"], parts["materials"], parts["sets"]
+        mat_list = list(dict.fromkeys(mats))       # distinct materials, in order: atom types 1, 2, ...
+        types = [mat_list.index(m) + 1 for m in mats]
+        mat_names = []                             # a material's name from its first fiber set
+        for m in mat_list:
+            name = self.fibers[parts["sets"][mats.index(m)] - 1].material
+            mat_names.append(name if name not in mat_names else f"{name}_{len(mat_names) + 1}")
+        dt = self.dt(fibers, mats)
+        nsteps = max(1, int(round(self.duration / dt)))
+        every = lambda t, n: max(1, int(round(t / dt))) if t else max(1, nsteps // n)   # noqa: E731
+        plan = _plan(self, fibers, mat_list, mat_names, sets)      # the last check (output names)
+        out = check_folder(out, force)                             # nothing is written before here
+        if force:
+            clear_outputs(out, OUTPUTS)
+        out.mkdir(parents=True, exist_ok=True)
+        data = vf_fiber.write_data(out / "fibers.data", fibers, atom_type=types, atom_types=len(mat_list))
+        if self.walls:
+            (out / "walls").mkdir(exist_ok=True)
+            for w, tris in zip(self.walls, parts["walls"]):
+                stl.write_stl(out / "walls" / f"{w.name}.stl", tris, name=w.name)
+        if parts["grid"] is not None:
+            parts["grid"].write_vtk(out / "field.vtk", title=f"vortexfiber scene {self.name}: field {self.field.type}")
+        text = _input(self, plan, fibers, mat_list, mat_names, dt, nsteps, every(self.dump_interval, 20),
+                      every(self.thermo_interval, 20))
+        inp = out / "in.scene"
+        inp.write_text(text)
+        meta = {
+            "name": self.name,
+            "fibers": [{"set": s, "beads": len(f.points), "rods": f.n_rods, "length": f.length,
+                        "first_id": plan["first_id"][n], "last_id": plan["first_id"][n] + len(f.points) - 1,
+                        "held": plan["held"][n], "initial_points": f.points.tolist()}
+                       for n, (f, s) in enumerate(zip(fibers, sets))],
+            "materials": {n: asdict(m) for n, m in zip(mat_names, mat_list)},
+            "run": {"dt": dt, "nsteps": nsteps, "stable_step_estimate": self.stable_step(fibers, mats)},
+            "outputs": {label: {"ref": ref, "fix": fid, "style": style, "name": name, "wall": wall, "n_walls": nw}
+                        for label, ref, fid, style, name, wall, nw in plan["outputs"]},
+            "walls": [w.name for w in self.walls],
+            "field": None if parts["grid"] is None else {"type": self.field.type,
+                                                         "bounds": parts["grid"].bounds.tolist(),
+                                                         "shape": list(parts["grid"].shape)},
+        }
+        (out / "general_scene.json").write_text(json.dumps(meta, indent=1) + "\n")
+        return SceneFiles(out, inp, data, out / "general_scene.json")
+
+    def run(self, out: str | pathlib.Path, nsteps: int | None = None, nprocs: int = 1, force: bool = False,
+            screen: bool = False) -> dict:
+        """Write the scene into ``out`` and run it: in this process on 1 rank, with
+        ``run.run_script`` under mpirun on several. Returns the final bead positions and
+        velocities (by atom ID), the step and the named outputs' last values."""
+        return self.write(out, force).run(nsteps=nsteps, nprocs=nprocs, screen=screen)
+
+
+def _plan(sc: Scene, fibers, mat_list, mat_names, sets) -> dict:
+    """Groups, fixes and output columns of the input."""
+    first_id, held, ident = [], [], 1
+    for f, s in zip(fibers, sets):
+        first_id.append(ident)
+        fs = sc.fibers[s - 1]
+        ends = []
+        n = len(f.points)
+        for which, e in (("first", fs.first_end), ("last", fs.last_end)):
+            if e.hold == "free":
+                continue
+            lo, hi = (ident, ident + e.beads - 1) if which == "first" else (ident + n - e.beads, ident + n - 1)
+            ends.append({"end": which, "hold": e.hold, "ids": [lo, hi],
+                         "velocity": [float(v) for v in (e.velocity if e.hold == "drawn" else (0, 0, 0))]})
+        held.append(ends)
+        ident += n
+    several = len(mat_list) > 1
+    br = [(f"br_{n}" if several else "br", f"fibers_{n}" if several else "all", n, m)
+          for n, m in zip(mat_names, mat_list)]
+    # one fix wall/mesh per distinct contact setting (and material): walls alike share a fix
+    wall_fixes = []
+    for mname, m in zip(mat_names, mat_list):
+        groups: dict[str, list[int]] = {}
+        for i, w in enumerate(sc.walls):
+            groups.setdefault(w.keywords(m), []).append(i)
+        for kw, idx in groups.items():
+            fid = "wall" if len(groups) == 1 else "wall_" + "_".join(sc.walls[i].name for i in idx)
+            wall_fixes.append({"id": fid + (f"_{mname}" if several else ""), "material": mname,
+                               "group": f"free_{mname}" if several else "free", "walls": idx, "keywords": kw})
+    outs = []   # (label, ref, fix id, style, name, wall, n_walls)
+
+    def add(label, fid, style, name, wall=0, n_walls=1):
+        outs.append((label, outputs.ref(fid, style, name, wall, n_walls), fid, style, name, wall, n_walls))
+
+    requested = list(sc.thermo)
+    defaults = ["max_strain", "dt_stable"] + (["force_x", "force_y", "force_z", "max_reynolds"] if sc.field else []) \
+        + (["impacts_total"] if sc.walls else [])
+    by_style = {n: s for s in outputs.STYLES for n in outputs.names(s)}
+    wall_names = [w.name for w in sc.walls]
+    for item in dict.fromkeys(defaults + requested):
+        wall_sel, name = (item.split(".", 1) if "." in item else (None, item))
+        if name not in by_style:
+            raise ValueError(f"unknown output {item!r}{materials.closest(name, by_style)}; outputs: "
+                             f"{', '.join(by_style)} (a wall's as WALL.impacts)")
+        style = by_style[name]
+        if wall_sel is not None and (style != "wall/mesh" or wall_sel not in wall_names):
+            raise ValueError(f"output {item!r}: {wall_sel!r} is not a wall of the scene "
+                             f"({', '.join(wall_names) or 'none'}){materials.closest(wall_sel, wall_names)}")
+        if style == "beadrod":
+            for fid, _, mname, _ in br:
+                add(name if not several else f"{mname}.{name}", fid, style, name)
+        elif style == "cfd/drag":
+            if sc.field is None:
+                raise ValueError(f"output {item!r}: the scene has no field (no fix cfd/drag)")
+            add(name, "drag", style, name)
+        else:
+            if not sc.walls:
+                raise ValueError(f"output {item!r}: the scene has no walls (no fix wall/mesh)")
+            for wf in wall_fixes:
+                if name in ("impacts_total", "rod_impacts"):
+                    add(name if len(wall_fixes) == 1 else f"{wf['id']}.{name}", wf["id"], style,
+                        name, 0, len(wf["walls"]))
+                    continue
+                for j, i in enumerate(wf["walls"]):
+                    if wall_sel in (None, wall_names[i]):
+                        label = f"{wall_names[i]}.{name}" + (f".{wf['material']}" if several else "")
+                        add(label, wf["id"], style, name, j, len(wf["walls"]))
+    return {"first_id": first_id, "held": held, "beadrod": br, "wall_fixes": wall_fixes, "outputs": outs}
+
+
+def _input(sc: Scene, plan: dict, fibers, mat_list, mat_names, dt: float, nsteps: int, dump_every: int,
+           thermo_every: int) -> str:
+    from . import plugin_path
+
+    try:
+        plugin = str(plugin_path())
+    except FileNotFoundError:
+        plugin = "<python -m vortexfiber plugin-path>"
+    cutoff = 3 * max(float(f.rod_lengths.max()) for f in fibers)
+    L = [f"# vortexfiber scene {sc.name!r}: written by vortexfiber.general (docs/scene.md).",
+         "# Run in this folder:  lmp -in in.scene   (or mpirun -np 2 lmp -in in.scene; -var nsteps N to change the",
+         "# number of steps). The lmp of the vortexfiber environment loads the plug-in by itself; with another",
+         f"# LAMMPS binary add:  plugin load {plugin}",
+         f"variable nsteps index {nsteps}",
+         "",
+         "units si",
+         "atom_style bpm/sphere",
+         "atom_modify map array",
+         "boundary m m m",
+         f"comm_modify cutoff {cutoff:.6g} vel yes      # ghost cutoff > 1.2 x the longest rod (fix beadrod)",
+         "read_data fibers.data",
+         "bond_style zero",
+         "bond_coeff *"]
+    if sc.fiber_contact:
+        L += ["",
+              "# bead-bead contact between fibers (LAMMPS pair_style granular); bonded neighbours excluded: fix",
+              "# beadrod holds them; beads of another fiber can pass between beads where rods are longer than",
+              "# the bead diameter",
+              "special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0",
+              "pair_style granular"]
+        for k, m in enumerate(mat_list, 1):
+            L.append(f"pair_coeff {k} {k} hertz/material {m.youngs:g} {sc.contact_restitution:g} {m.poisson:g} "
+                     f"tangential mindlin NULL 1.0 {sc.contact_friction:g} damping tsuji")
+        L += [f"neighbor {0.5 * max(m.diameter for m in mat_list):.6g} bin",
+              "neigh_modify every 1 delay 0 check yes"]
+    else:
+        L.append(f"neighbor {cutoff / 2:.6g} nsq")
+    L += ["", "# fibers: molecule ID = fiber number, atom type = material"]
+    for n, f in enumerate(fibers, start=1):
+        a = plan["first_id"][n - 1]
+        L.append(f"#   fiber {n}: atoms {a}:{a + len(f.points) - 1}")
+    several = len(mat_list) > 1
+    if several:
+        for k, n in enumerate(mat_names, 1):
+            L.append(f"group fibers_{n} type {k}")
+    # held ends: one group (and fix move) per hold velocity, so many fibers need few groups
+    by_velocity: dict[tuple, list] = {}
+    for n, ends in enumerate(plan["held"], start=1):
+        for e in ends:
+            by_velocity.setdefault((e["hold"], tuple(e["velocity"])), []).append((n, e))
+    held_groups = []
+    for k, ((hold, vel), ends) in enumerate(by_velocity.items(), start=1):
+        g = hold if sum(h == hold for h, _ in by_velocity) == 1 else f"{hold}{k}"
+        held_groups.append((g, vel))
+        which = ", ".join(f"fiber {n} {e['end']} end" for n, e in ends)
+        ranges = " ".join(f"{e['ids'][0]}:{e['ids'][1]}" for _, e in ends)
+        L.append(f"group {g} id {ranges}      # {which}")
+    if held_groups:
+        L += [f"group held union {' '.join(g for g, _ in held_groups)}", "group free subtract all held"]
+    else:
+        L.append("group free union all")
+    if several:
+        for n in mat_names:
+            L.append(f"group free_{n} intersect free fibers_{n}")
+    L += ["", "# elastic bead-rod fibers (one fix beadrod per material); held beads moved by fix move, the rest"
+              " integrated"]
+    for fid, grp, _, m in plan["beadrod"]:
+        L.append(f"fix {fid} {grp} beadrod {m.youngs:g} nu {m.poisson:g} dtcheck {sc.dtcheck} "
+                 f"strain/max {sc.strain_max:g} speed/max {sc.speed_max:g}")
+    for g, vel in held_groups:
+        L.append(f"fix move_{g} {g} move linear " + " ".join(f"{v:.9g}" for v in vel))
+    L.append("fix nve free nve/bpm/sphere")
+    gvec = np.asarray(sc.gravity, float)
+    if np.linalg.norm(gvec) > 0:
+        gn = float(np.linalg.norm(gvec))
+        L.append(f"fix grav free gravity {gn:.9g} vector " + " ".join(f"{c / gn:.9g}" for c in gvec))
+    if sc.field is not None:
+        L.append(f"fix drag free cfd/drag field.vtk drag {sc.field.drag} torque {sc.field.torque} "
+                 f"outside {sc.field.outside}")
+    for wf in plan["wall_fixes"]:
+        files = " ".join(f"walls/{sc.walls[i].name}.stl" for i in wf["walls"])
+        L.append(f"fix {wf['id']} {wf['group']} wall/mesh {files} {wf['keywords']}")
+    refs = " ".join(dict.fromkeys(r for _, r, *_ in plan["outputs"]))
+    L += ["",
+          f"# thermo columns: {', '.join(label for label, *_ in plan['outputs'])} (docs/outputs.md)",
+          f"dump traj all custom {dump_every} fibers.dump {DUMP_COLUMNS}",
+          "dump_modify traj sort id format float %.9g",
+          f"timestep {dt:.6g}",
+          f"thermo_style custom step time {refs}",
+          "thermo_modify format float %.9g norm no",
+          f"thermo {thermo_every}",
+          "run ${nsteps}",
+          "write_dump all custom final.dump id mol x y z vx vy vz modify sort id format float %.17g",
+          'print "SCENE_DONE steps ${nsteps}"']
+    return "\n".join(L) + "\n"
+
+
+@dataclass
+class SceneFiles:
+    """A written general scene."""
+
+    folder: pathlib.Path
+    input: pathlib.Path
+    data: pathlib.Path
+    meta: pathlib.Path
+
+    def info(self) -> dict:
+        return json.loads(self.meta.read_text())
+
+    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False) -> dict:
+        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun)."""
+        from . import run as vf_run
+
+        info = self.info()
+        var = {} if nsteps is None else {"nsteps": int(nsteps)}
+        values: dict[str, float] = {}
+        if nprocs == 1:
+            import os
+
+            cwd = os.getcwd()
+            os.chdir(self.folder)       # the input names its files relative to its folder
+            lmp = vf_run.lammps(screen=screen, log="log.lammps")
+            try:
+                for k, v in var.items():
+                    lmp.command(f"variable {k} index {v}")
+                lmp.file("in.scene")
+                step = int(lmp.get_thermo("step"))
+                for label, o in info["outputs"].items():
+                    values[label] = outputs.extract(lmp, o["fix"], o["style"], o["name"], o["wall"], o["n_walls"])
+            finally:
+                lmp.close()
+                os.chdir(cwd)
+        else:
+            from .demo import thermo_table
+
+            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder)
+            table = thermo_table(self.folder / "log.lammps")
+            step = int(table["Step"][-1])
+            values = {label: float(table[o["ref"]][-1]) for label, o in info["outputs"].items()}
+        ids, x, v = _read_final(self.folder / "final.dump")
+        return {"ids": ids, "x": x, "v": v, "step": step, "outputs": values, "info": info}
+
+
+def _read_final(path: pathlib.Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    lines = path.read_text().splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
+    cols = lines[k].split()[2:]
+    a = np.array([[float(t) for t in ln.split()] for ln in lines[k + 1:] if ln.strip()])
+    c = {n: i for i, n in enumerate(cols)}
+    return (a[:, c["id"]].astype(int), a[:, [c["x"], c["y"], c["z"]]], a[:, [c["vx"], c["vy"], c["vz"]]])

@@ -1,0 +1,199 @@
+"""The general scene (vortexfiber.general, scene files, docs/scene.md): the examples run on 1 and
+2 ranks with the same result, held ends move as asked, and bad scene files stop with a clear
+message before LAMMPS starts."""
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from vortexfiber import cli, fiber, general, materials, scenefile
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+EXAMPLES = REPO / "examples"
+CASES = ["duct/duct.toml", "box_fibers/box_fibers.toml", "fluent_export/fluent_export.toml"]
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_example_same_on_one_and_two_ranks(case, tmp_path):
+    sc = scenefile.load(EXAMPLES / case)
+    one = sc.run(tmp_path / "one", nsteps=200)
+    two = scenefile.load(EXAMPLES / case).run(tmp_path / "two", nsteps=200, nprocs=2)
+    assert one["step"] == two["step"] == 200
+    assert np.array_equal(one["ids"], np.arange(1, len(one["ids"]) + 1))
+    assert np.array_equal(one["ids"], two["ids"])
+    for r in (one, two):
+        assert np.all(np.isfinite(r["x"])) and np.all(np.isfinite(r["v"]))
+    # the beads moved (a run that did nothing would also agree)
+    x0 = np.vstack([np.array(f["initial_points"]) for f in one["info"]["fibers"]])
+    assert np.abs(one["x"] - x0).max() > 1e-9
+    scale = np.abs(one["x"]).max()
+    assert np.abs(one["x"] - two["x"]).max() < 1e-10 * scale
+    # the named outputs: read from the lammps object (1 rank) and from the thermo log (2 ranks)
+    assert one["outputs"].keys() == two["outputs"].keys()
+    for k, v in one["outputs"].items():
+        assert np.isfinite(v)
+        assert v == pytest.approx(two["outputs"][k], rel=1e-6, abs=1e-30), k
+
+
+def test_example_outputs_mean_what_they_are_named(tmp_path):
+    """The duct: air along +x faster than the fiber drags it along +x; the accepted step of the full
+    stiffness is below that of the bending springs alone; the fix's step fits the scene's."""
+    res = scenefile.load(EXAMPLES / "duct/duct.toml").run(tmp_path / "d", nsteps=50)
+    out = res["outputs"]
+    assert out["force_x"] > 0 and abs(out["force_y"]) < 1e-3 * out["force_x"]
+    assert 0 < out["dt_stable"] < res["info"]["run"]["dt"] / 0.8 * 1.1
+    assert 0 <= out["max_strain"] < 0.01 and out["max_reynolds"] > 0
+    assert out["duct.impacts"] == out["impacts_total"] >= 0
+
+
+def _single(tmp_path, first_end, last_end="free", n=100, **fiber_kw):
+    kw = {"shape": "straight", "length": 1e-3, "rod_length": 1e-4, **fiber_kw}
+    sc = general.Scene(
+        fibers=[general.FiberSet(first_end=first_end, last_end=last_end, **kw)],
+        field=general.Field(type="uniform", velocity=(0.0, 0.0, 4.0), bounds=(-1e-3, 3e-3, -1e-3, 1e-3, -1e-3, 1e-3),
+                            spacing=2e-4, outside="still"),
+        gravity=(0, 0, -9.81), duration=1e-6, name="held")
+    files = sc.write(tmp_path / "s")
+    return files, files.run(nsteps=n)
+
+
+def test_drawn_end_moves_at_its_speed(tmp_path):
+    v = np.array([3.0, -1.0, 0.5])
+    files, res = _single(tmp_path, {"hold": "drawn", "beads": 3, "velocity": list(v)})
+    info = res["info"]
+    t = 100 * info["run"]["dt"]
+    x0 = np.array(info["fibers"][0]["initial_points"])
+    assert info["fibers"][0]["held"][0]["ids"] == [1, 3]
+    np.testing.assert_allclose(res["x"][:3] - x0[:3], np.tile(v * t, (3, 1)), rtol=1e-9, atol=1e-15)
+    np.testing.assert_allclose(res["v"][:3], np.tile(v, (3, 1)), rtol=1e-12)
+    # the free beads do not follow the drawn end rigidly
+    assert np.abs(res["x"][-1] - x0[-1] - v * t).max() > 1e-3 * np.linalg.norm(v * t)
+
+
+def test_clamped_end_stays_put(tmp_path):
+    files, res = _single(tmp_path, "clamped", last_end={"hold": "clamped", "beads": 1}, rod_length=None,
+                         n_rods=10)
+    x0 = np.array(res["info"]["fibers"][0]["initial_points"])
+    assert np.array_equal(res["x"][:2], x0[:2]) and np.array_equal(res["x"][-1], x0[-1])
+    assert np.abs(res["v"][[0, 1, -1]]).max() == 0.0
+    assert np.abs(res["x"][5] - x0[5]).max() > 1e-12      # the middle moves with the gas
+
+
+# ------------------------------------------------------------------ errors before LAMMPS starts
+DUCT = (EXAMPLES / "duct/duct.toml").read_text()
+
+
+def _fails(tmp_path, text, capsys, name="bad.toml", files=("duct.stl",)):
+    """Run the scene file through the CLI: exit code 2, the message, and nothing written."""
+    for f in files:
+        (tmp_path / f).write_bytes((EXAMPLES / "duct" / f).read_bytes())
+    path = tmp_path / name
+    path.write_text(text)
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as e:
+        cli.main(["run-scene", str(path), "--out", str(out)])
+    assert e.value.code == 2
+    assert not out.exists()
+    return capsys.readouterr().err
+
+
+def test_duct_file_itself_is_fine(tmp_path, capsys):
+    (tmp_path / "duct.stl").write_bytes((EXAMPLES / "duct" / "duct.stl").read_bytes())
+    (tmp_path / "ok.toml").write_text(DUCT)
+    assert cli.main(["run-scene", str(tmp_path / "ok.toml"), "--out", str(tmp_path / "o"), "--write-only"]) == 0
+    assert (tmp_path / "o" / "in.scene").is_file()
+
+
+@pytest.mark.parametrize("old,new,expect", [
+    ("friction = 0.3", "fricton = 0.3", ["unknown key 'fricton' in [[walls]] #1", "did you mean 'friction'"]),
+    ("[run]", "[runs]", ["unknown key 'runs' in the top level", "did you mean 'run'"]),
+    ("spacing = 2e-4", "spaceing = 2e-4", ["unknown key 'spaceing' in [field]", "did you mean 'spacing'"]),
+    ("beads = 2,", "bead = 2,", ["unknown key 'bead' in [[fibers]] #1 first_end", "did you mean 'beads'"]),
+    ("dt_factor = 0.8", "dt_facter = 0.8", ["unknown key 'dt_facter' in [run]", "did you mean 'dt_factor'"]),
+    ('material = "cotton"', 'material = "coton"', ["unknown material 'coton'", "did you mean 'cotton'"]),
+    ('file = "duct.stl"', 'file = "ducts.stl"', ["wall 'duct': file ducts.stl not found"]),
+    ('"max_reynolds"]', '"max_reynold"]', ["unknown output 'max_reynold'", "did you mean 'max_reynolds'"]),
+    ('"duct.impacts"', '"dukt.impacts"', ["'dukt' is not a wall of the scene", "did you mean 'duct'"]),
+    ('model = "impulse"', 'model = "hertzian"', ["wall 'duct' model 'hertzian' is not one of impulse, hertz"]),
+    ("position = [1.0e-3, 0.0, 0.2e-3]", "position = [1.0e-3, 0.0, 1.5e-3]",
+     ["fiber 1 (fiber set 1) bead 1", "starts inside wall 'duct': behind its triangles"]),
+    ("position = [1.0e-3, 0.0, 0.2e-3]", "position = [1.0e-3, 0.0, 0.995e-3]",
+     ["starts inside wall 'duct': overlapping it"]),
+    ("position = [1.0e-3, 0.0, 0.2e-3]", "position = [4.0e-3, 0.0, 0.2e-3]",
+     ["fiber 1 (fiber set 1) bead 22", "lies outside the field grid"]),
+])
+def test_scene_file_errors(tmp_path, capsys, old, new, expect):
+    assert old in DUCT
+    err = _fails(tmp_path, DUCT.replace(old, new, 1), capsys)
+    for e in expect:
+        assert e in err, err
+
+
+def test_missing_field_export_and_masked_start(tmp_path, capsys):
+    text = (EXAMPLES / "fluent_export/fluent_export.toml").read_text()
+    err = _fails(tmp_path, text.replace('file = "export.txt"', 'file = "exprt.txt"'), capsys, files=())
+    assert "field cfd: file exprt.txt not found" in err
+    # the same export placed away from the fiber: its start lies outside the fluid
+    (tmp_path / "export.txt").write_bytes((EXAMPLES / "fluent_export/export.txt").read_bytes())
+    with pytest.raises(ValueError, match=r"fiber 1 \(fiber set 1\) bead 1 .* lies outside the field grid"):
+        sc = scenefile.from_dict(_toml(text.replace("offset = [0.0, 0.0, 0.0]", "offset = [0.0, 5e-3, 0.0]")),
+                                 tmp_path)
+        sc.write(tmp_path / "o")
+    assert not (tmp_path / "o").exists()
+
+
+def _toml(text: str) -> dict:
+    import tomllib
+
+    return tomllib.loads(text)
+
+
+def test_shape_parameters_and_layouts_are_checked():
+    with pytest.raises(ValueError, match=r"radius is not a parameter of shape 'straight'"):
+        general.FiberSet(shape="straight", length=1e-3, radius=1e-3).check("f")
+    with pytest.raises(ValueError, match=r"layout 'random' needs region"):
+        general.FiberSet(length=1e-3, layout="random", count=3).check("f")
+    with pytest.raises(ValueError, match=r"count 2 needs layout 'random' or 'sliver'"):
+        general.FiberSet(length=1e-3, count=2).check("f")
+    with pytest.raises(ValueError, match=r"needs at least two fibers"):
+        general.Scene(fibers=[general.FiberSet(length=1e-3)], fiber_contact=True).check()
+    with pytest.raises(ValueError, match=r"3 beads, its held ends 4"):
+        general.Scene(fibers=[general.FiberSet(length=2e-4, rod_length=1e-4, first_end="clamped",
+                                               last_end="clamped")]).build()
+
+
+def test_random_layout_places_fibers_apart_inside_the_region():
+    sc = general.Scene(fibers=[general.FiberSet(length=1e-3, layout="random", count=6, seed=3,
+                                                region=(0, 3e-3, 0, 3e-3, 0, 3e-3))],
+                       walls=[general.Wall(name="box", box=(-1e-4, 3.1e-3, -1e-4, 3.1e-3, -1e-4, 3.1e-3))])
+    fibs = sc.build()["fibers"]
+    assert len(fibs) == 6
+    for k, f in enumerate(fibs):
+        assert np.all((f.points >= 0) & (f.points <= 3e-3))
+        assert f.length == pytest.approx(1e-3)
+        for g in fibs[:k]:
+            d = np.linalg.norm(f.points[:, None] - g.points[None], axis=-1)
+            assert d.min() >= 2 * f.diameter
+    again = sc.build()["fibers"]
+    assert all(np.array_equal(a.points, b.points) for a, b in zip(fibs, again))     # seeded
+    with pytest.raises(ValueError, match=r"could not place fiber 1 of 1"):
+        general.Scene(fibers=[general.FiberSet(length=5e-3, layout="random", count=1,
+                                               region=(0, 1e-3, 0, 1e-3, 0, 1e-3))]).build()
+
+
+def test_sliver_is_parallel_and_spaced():
+    fibs = general.Scene(fibers=[general.FiberSet(shape="crimped", length=1e-3, amplitude=2e-5, wavelength=4e-4,
+                                                  rod_length=1e-4, layout="sliver", count=4, spacing=5e-5,
+                                                  direction=(0, 0, 1), across=(1, 0, 0))]).build()["fibers"]
+    for a, b in zip(fibs, fibs[1:]):
+        np.testing.assert_allclose(b.points - a.points, np.tile([5e-5, 0, 0], (len(a.points), 1)), atol=1e-15)
+    assert np.ptp(fibs[0].points[:, 2]) == pytest.approx(1e-3, rel=0.01)      # turned to +z
+
+
+def test_cotton_defaults_come_from_materials():
+    assert (fiber.COTTON_DIAMETER, fiber.COTTON_DENSITY, fiber.COTTON_MODULUS) == \
+        (materials.COTTON.diameter, materials.COTTON.density, materials.COTTON.youngs) == (20e-6, 1540.0, 8e9)
+    with pytest.raises(ValueError, match=r"unknown material 'cottn' \(did you mean 'cotton'\?\)"):
+        materials.get("cottn")
