@@ -43,7 +43,7 @@ def test_example_outputs_mean_what_they_are_named(tmp_path):
     res = scenefile.load(EXAMPLES / "duct/duct.toml").run(tmp_path / "d", nsteps=50)
     out = res["outputs"]
     assert out["force_x"] > 0 and abs(out["force_y"]) < 1e-3 * out["force_x"]
-    assert 0 < out["dt_stable"] < res["info"]["run"]["dt"] / 0.8 * 1.1
+    assert res["info"]["run"]["dt"] < out["dt_stable"] < res["info"]["run"]["dt"] / 0.8 * 1.1
     assert 0 <= out["max_strain"] < 0.01 and out["max_reynolds"] > 0
     assert out["duct.impacts"] == out["impacts_total"] >= 0
 
@@ -197,3 +197,83 @@ def test_cotton_defaults_come_from_materials():
         (materials.COTTON.diameter, materials.COTTON.density, materials.COTTON.youngs) == (20e-6, 1540.0, 8e9)
     with pytest.raises(ValueError, match=r"unknown material 'cottn' \(did you mean 'cotton'\?\)"):
         materials.get("cottn")
+
+
+def test_grid_file_is_scaled_placed_and_masked(tmp_path):
+    """A field grid in mm (u_x = z in m/s with z in mm, so du_x/dz = 1000 1/s), placed 1 mm up in
+    y, with its half x > 2 mm solid: the scene's grid has metres, the rotation of the scaled
+    shear (omega_y = 500 rad/s), and a fiber in the solid half is refused."""
+    from vortexfiber.field import from_function, read_vtk
+
+    g = from_function(lambda p: np.stack([p[..., 2], 0 * p[..., 0], 0 * p[..., 0]], axis=-1),
+                      (0, 4, -1, 1, -1, 1), 0.2, 1.2, 1.8e-5, lambda p: (p[..., 0] < 2.05).astype(float))
+    g.write_vtk(tmp_path / "mm.vtk")
+    field = dict(type="grid", file="mm.vtk", length_scale=1e-3, offset=(0, 1e-3, 0), outside="still")
+    sc = general.Scene(fibers=[general.FiberSet(length=1e-3, position=(0.5e-3, 1e-3, 0))], field=field,
+                       base=tmp_path)
+    files = sc.write(tmp_path / "ok")
+    out = read_vtk(files.folder / "field.vtk")
+    np.testing.assert_allclose(out.origin, [0, 0, -1e-3], atol=1e-15)
+    np.testing.assert_allclose(out.spacing, 2e-4)
+    s = out.sample(np.array([[1e-3, 1e-3, 0.5e-3]]))
+    np.testing.assert_allclose(s["velocity"][0], [0.5, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(s["omega"][0], [0, 500.0, 0], rtol=1e-9)
+    bad = general.Scene(fibers=[general.FiberSet(length=1e-3, position=(2.5e-3, 1e-3, 0))], field=field,
+                        base=tmp_path)
+    with pytest.raises(ValueError, match=r"bead 1 at .* lies in a solid cell of the field's mask"):
+        bad.write(tmp_path / "bad")
+    assert not (tmp_path / "bad").exists()
+
+
+def test_linear_field_and_box_walls(tmp_path):
+    grad = [[0, 0, 100.0], [0, 0, 0], [-50.0, 0, 0]]
+    sc = general.Scene(fibers=[general.FiberSet(length=1e-3)],
+                       field=general.Field(type="linear", velocity=(1, 2, 3), gradient=grad, origin=(1e-3, 0, 0),
+                                           bounds=(-1e-3, 2e-3, -1e-3, 1e-3, -1e-3, 1e-3), spacing=1e-4),
+                       walls=[general.Wall(name="box", box=(-1e-3, 2e-3, -1e-3, 1e-3, -1e-3, 1e-3))])
+    parts = sc.build()
+    x = np.array([[0.3e-3, 0.2e-3, -0.4e-3]])
+    np.testing.assert_allclose(parts["grid"].sample(x)["velocity"][0],
+                               np.array([1, 2, 3]) + np.array(grad) @ (x[0] - [1e-3, 0, 0]), rtol=1e-12)
+    from vortexfiber import stl
+
+    tris = parts["walls"][0]
+    dist, behind = stl.wall_clearance(tris, np.array([[0.5e-3, 0, 0], [3e-3, 0, 0], [0.5e-3, 0, 0.99e-3]]))
+    assert list(behind) == [False, True, False]
+    np.testing.assert_allclose(dist, [1e-3, 1e-3, 1e-5], rtol=1e-9)
+
+
+def test_walls_alike_share_one_fix(tmp_path):
+    box = lambda h: (-h, h, -h, h, -h, h)   # noqa: E731
+    sc = general.Scene(fibers=[general.FiberSet(length=1e-3, position=(-0.5e-3, 0, 0))],
+                       walls=[general.Wall(name="a", box=box(2e-3)), general.Wall(name="b", box=box(3e-3)),
+                              general.Wall(name="c", box=box(4e-3), friction=0.5)],
+                       thermo=["impacts", "rod_impacts"])
+    files = sc.write(tmp_path / "w")
+    text = files.input.read_text()
+    assert "fix wall_a_b free wall/mesh walls/a.stl walls/b.stl model impulse friction 0.3 " in text
+    assert "fix wall_c free wall/mesh walls/c.stl model impulse friction 0.5 " in text
+    refs = {k: o["ref"] for k, o in files.info()["outputs"].items()}
+    assert refs["a.impacts"] == "f_wall_a_b[1]" and refs["b.impacts"] == "f_wall_a_b[5]"
+    assert refs["c.impacts"] == "f_wall_c[1]"
+    assert refs["wall_a_b.rod_impacts"] == "f_wall_a_b[9]" and refs["wall_c.rod_impacts"] == "f_wall_c[5]"
+    res = files.run(nsteps=20)
+    assert res["step"] == 20 and res["outputs"]["a.impacts"] == 0
+
+
+@pytest.mark.parametrize("contact", [True, False])
+def test_fiber_contact_keeps_crossed_fibers_apart(tmp_path, contact):
+    """Two crossed 0.4 mm fibers (rods of one bead diameter), 80 um apart in z, closing at 20 m/s:
+    with fiber_contact they bounce back, without it they pass through each other."""
+    kw = dict(length=4e-4, rod_length=2e-5)
+    sc = general.Scene(fibers=[general.FiberSet(position=(-2e-4, 0, -4e-5), velocity=(0, 0, 10.0), **kw),
+                               general.FiberSet(position=(0, -2e-4, 4e-5), direction=(0, 1, 0),
+                                                velocity=(0, 0, -10.0), **kw)],
+                       fiber_contact=contact, timestep=2e-9, duration=1e-5, name="cross")
+    res = sc.run(tmp_path / "c", nsteps=3000)
+    z1, z2 = res["x"][:21, 2].mean(), res["x"][21:, 2].mean()
+    if contact:
+        assert z1 < -1e-5 and z2 > 1e-5                  # bounced back
+        assert "pair_style granular" in (tmp_path / "c" / "in.scene").read_text()
+    else:
+        assert z1 > 1e-5 and z2 < -1e-5                  # passed through

@@ -18,10 +18,11 @@ from typing import Sequence
 import numpy as np
 
 from . import fiber as vf_fiber
-from . import geometry, materials, outputs, stl
+from . import geometry, materials, stl
+from .scene_input import SceneFiles, input_text, plan
 from .field import AIR_DENSITY, AIR_VISCOSITY, from_function
 from .field.grid import Grid
-from .scene import DUMP_COLUMNS, SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, check_folder, clear_outputs
+from .scene import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, check_folder, clear_outputs
 
 UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
 WALL_MODELS = ("impulse", "hertz")
@@ -47,7 +48,10 @@ OUTPUTS = ("in.scene", "fibers.data", "field.vtk", "walls", "general_scene.json"
 
 
 def _vec(value, name: str, n: int = 3) -> np.ndarray:
-    a = np.asarray(value, float)
+    try:
+        a = np.asarray(value, float)
+    except (TypeError, ValueError):
+        a = np.array([np.nan])
     if a.shape != (n,) or not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be {n} finite numbers, got {value!r}")
     return a
@@ -312,6 +316,29 @@ class FiberSet:
         if wrong:
             raise ValueError(f"{where}: {', '.join(wrong)} is not a parameter of shape {self.shape!r} (its "
                              f"parameters: {', '.join(SHAPES[self.shape])})")
+        for p in given:
+            v = getattr(self, p)
+            if p == "n_rods":
+                if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                    raise ValueError(f"{where} n_rods must be a whole number >= 1, got {v!r}")
+            elif p == "vertices":
+                try:
+                    ok = np.asarray(v, float).ndim == 2 and np.asarray(v, float).shape[1] == 3 and len(v) >= 2
+                except (TypeError, ValueError):
+                    ok = False
+                if not ok:
+                    raise ValueError(f"{where} vertices must be at least two points [x, y, z], got {v!r}")
+            elif p == "angle":
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < abs(v) < math.inf):
+                    raise ValueError(f"{where} angle must be a non-zero number (radians), got {v!r}")
+            elif p != "leg":
+                _positive(v, f"{where} {p}")
+        if self.leg is not None and (isinstance(self.leg, bool) or not isinstance(self.leg, (int, float))
+                                     or not 0 <= self.leg < math.inf):
+            raise ValueError(f"{where} leg must be a length >= 0, got {self.leg!r}")
+        for p in ("diameter", "density", "youngs", "yield_strength"):
+            if getattr(self, p) is not None:
+                _positive(getattr(self, p), f"{where} {p}")
         _vec(self.position, f"{where} position")
         if not np.linalg.norm(_vec(self.direction, f"{where} direction")) > 0:
             raise ValueError(f"{where} direction must not be zero")
@@ -566,7 +593,7 @@ class Scene:
         dt = self.dt(fibers, mats)
         nsteps = max(1, int(round(self.duration / dt)))
         every = lambda t, n: max(1, int(round(t / dt))) if t else max(1, nsteps // n)   # noqa: E731
-        plan = _plan(self, fibers, mat_list, mat_names, sets)      # the last check (output names)
+        lay = plan(self, fibers, mat_list, mat_names, sets)        # the last check (output names)
         out = check_folder(out, force)                             # nothing is written before here
         if force:
             clear_outputs(out, OUTPUTS)
@@ -578,20 +605,20 @@ class Scene:
                 stl.write_stl(out / "walls" / f"{w.name}.stl", tris, name=w.name)
         if parts["grid"] is not None:
             parts["grid"].write_vtk(out / "field.vtk", title=f"vortexfiber scene {self.name}: field {self.field.type}")
-        text = _input(self, plan, fibers, mat_list, mat_names, dt, nsteps, every(self.dump_interval, 20),
+        text = input_text(self, lay, fibers, mat_list, mat_names, dt, nsteps, every(self.dump_interval, 20),
                       every(self.thermo_interval, 20))
         inp = out / "in.scene"
         inp.write_text(text)
         meta = {
             "name": self.name,
             "fibers": [{"set": s, "beads": len(f.points), "rods": f.n_rods, "length": f.length,
-                        "first_id": plan["first_id"][n], "last_id": plan["first_id"][n] + len(f.points) - 1,
-                        "held": plan["held"][n], "initial_points": f.points.tolist()}
+                        "first_id": lay["first_id"][n], "last_id": lay["first_id"][n] + len(f.points) - 1,
+                        "held": lay["held"][n], "initial_points": f.points.tolist()}
                        for n, (f, s) in enumerate(zip(fibers, sets))],
             "materials": {n: asdict(m) for n, m in zip(mat_names, mat_list)},
             "run": {"dt": dt, "nsteps": nsteps, "stable_step_estimate": self.stable_step(fibers, mats)},
             "outputs": {label: {"ref": ref, "fix": fid, "style": style, "name": name, "wall": wall, "n_walls": nw}
-                        for label, ref, fid, style, name, wall, nw in plan["outputs"]},
+                        for label, ref, fid, style, name, wall, nw in lay["outputs"]},
             "walls": [w.name for w in self.walls],
             "field": None if parts["grid"] is None else {"type": self.field.type,
                                                          "bounds": parts["grid"].bounds.tolist(),
@@ -600,231 +627,9 @@ class Scene:
         (out / "general_scene.json").write_text(json.dumps(meta, indent=1) + "\n")
         return SceneFiles(out, inp, data, out / "general_scene.json")
 
-    def run(self, out: str | pathlib.Path, nsteps: int | None = None, nprocs: int = 1, force: bool = False,
-            screen: bool = False) -> dict:
-        """Write the scene into ``out`` and run it: in this process on 1 rank, with
+    def run(self, out: str | pathlib.Path | None = None, nsteps: int | None = None, nprocs: int = 1,
+            force: bool = False, screen: bool = False) -> dict:
+        """Write the scene into ``out`` (default ``<name>-run``) and run it: in this process on 1 rank, with
         ``run.run_script`` under mpirun on several. Returns the final bead positions and
         velocities (by atom ID), the step and the named outputs' last values."""
-        return self.write(out, force).run(nsteps=nsteps, nprocs=nprocs, screen=screen)
-
-
-def _plan(sc: Scene, fibers, mat_list, mat_names, sets) -> dict:
-    """Groups, fixes and output columns of the input."""
-    first_id, held, ident = [], [], 1
-    for f, s in zip(fibers, sets):
-        first_id.append(ident)
-        fs = sc.fibers[s - 1]
-        ends = []
-        n = len(f.points)
-        for which, e in (("first", fs.first_end), ("last", fs.last_end)):
-            if e.hold == "free":
-                continue
-            lo, hi = (ident, ident + e.beads - 1) if which == "first" else (ident + n - e.beads, ident + n - 1)
-            ends.append({"end": which, "hold": e.hold, "ids": [lo, hi],
-                         "velocity": [float(v) for v in (e.velocity if e.hold == "drawn" else (0, 0, 0))]})
-        held.append(ends)
-        ident += n
-    several = len(mat_list) > 1
-    br = [(f"br_{n}" if several else "br", f"fibers_{n}" if several else "all", n, m)
-          for n, m in zip(mat_names, mat_list)]
-    # one fix wall/mesh per distinct contact setting (and material): walls alike share a fix
-    wall_fixes = []
-    for mname, m in zip(mat_names, mat_list):
-        groups: dict[str, list[int]] = {}
-        for i, w in enumerate(sc.walls):
-            groups.setdefault(w.keywords(m), []).append(i)
-        for kw, idx in groups.items():
-            fid = "wall" if len(groups) == 1 else "wall_" + "_".join(sc.walls[i].name for i in idx)
-            wall_fixes.append({"id": fid + (f"_{mname}" if several else ""), "material": mname,
-                               "group": f"free_{mname}" if several else "free", "walls": idx, "keywords": kw})
-    outs = []   # (label, ref, fix id, style, name, wall, n_walls)
-
-    def add(label, fid, style, name, wall=0, n_walls=1):
-        outs.append((label, outputs.ref(fid, style, name, wall, n_walls), fid, style, name, wall, n_walls))
-
-    requested = list(sc.thermo)
-    defaults = ["max_strain", "dt_stable"] + (["force_x", "force_y", "force_z", "max_reynolds"] if sc.field else []) \
-        + (["impacts_total"] if sc.walls else [])
-    by_style = {n: s for s in outputs.STYLES for n in outputs.names(s)}
-    wall_names = [w.name for w in sc.walls]
-    for item in dict.fromkeys(defaults + requested):
-        wall_sel, name = (item.split(".", 1) if "." in item else (None, item))
-        if name not in by_style:
-            raise ValueError(f"unknown output {item!r}{materials.closest(name, by_style)}; outputs: "
-                             f"{', '.join(by_style)} (a wall's as WALL.impacts)")
-        style = by_style[name]
-        if wall_sel is not None and (style != "wall/mesh" or wall_sel not in wall_names):
-            raise ValueError(f"output {item!r}: {wall_sel!r} is not a wall of the scene "
-                             f"({', '.join(wall_names) or 'none'}){materials.closest(wall_sel, wall_names)}")
-        if style == "beadrod":
-            for fid, _, mname, _ in br:
-                add(name if not several else f"{mname}.{name}", fid, style, name)
-        elif style == "cfd/drag":
-            if sc.field is None:
-                raise ValueError(f"output {item!r}: the scene has no field (no fix cfd/drag)")
-            add(name, "drag", style, name)
-        else:
-            if not sc.walls:
-                raise ValueError(f"output {item!r}: the scene has no walls (no fix wall/mesh)")
-            for wf in wall_fixes:
-                if name in ("impacts_total", "rod_impacts"):
-                    add(name if len(wall_fixes) == 1 else f"{wf['id']}.{name}", wf["id"], style,
-                        name, 0, len(wf["walls"]))
-                    continue
-                for j, i in enumerate(wf["walls"]):
-                    if wall_sel in (None, wall_names[i]):
-                        label = f"{wall_names[i]}.{name}" + (f".{wf['material']}" if several else "")
-                        add(label, wf["id"], style, name, j, len(wf["walls"]))
-    return {"first_id": first_id, "held": held, "beadrod": br, "wall_fixes": wall_fixes, "outputs": outs}
-
-
-def _input(sc: Scene, plan: dict, fibers, mat_list, mat_names, dt: float, nsteps: int, dump_every: int,
-           thermo_every: int) -> str:
-    from . import plugin_path
-
-    try:
-        plugin = str(plugin_path())
-    except FileNotFoundError:
-        plugin = "<python -m vortexfiber plugin-path>"
-    cutoff = 3 * max(float(f.rod_lengths.max()) for f in fibers)
-    L = [f"# vortexfiber scene {sc.name!r}: written by vortexfiber.general (docs/scene.md).",
-         "# Run in this folder:  lmp -in in.scene   (or mpirun -np 2 lmp -in in.scene; -var nsteps N to change the",
-         "# number of steps). The lmp of the vortexfiber environment loads the plug-in by itself; with another",
-         f"# LAMMPS binary add:  plugin load {plugin}",
-         f"variable nsteps index {nsteps}",
-         "",
-         "units si",
-         "atom_style bpm/sphere",
-         "atom_modify map array",
-         "boundary m m m",
-         f"comm_modify cutoff {cutoff:.6g} vel yes      # ghost cutoff > 1.2 x the longest rod (fix beadrod)",
-         "read_data fibers.data",
-         "bond_style zero",
-         "bond_coeff *"]
-    if sc.fiber_contact:
-        L += ["",
-              "# bead-bead contact between fibers (LAMMPS pair_style granular); bonded neighbours excluded: fix",
-              "# beadrod holds them; beads of another fiber can pass between beads where rods are longer than",
-              "# the bead diameter",
-              "special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0",
-              "pair_style granular"]
-        for k, m in enumerate(mat_list, 1):
-            L.append(f"pair_coeff {k} {k} hertz/material {m.youngs:g} {sc.contact_restitution:g} {m.poisson:g} "
-                     f"tangential mindlin NULL 1.0 {sc.contact_friction:g} damping tsuji")
-        L += [f"neighbor {0.5 * max(m.diameter for m in mat_list):.6g} bin",
-              "neigh_modify every 1 delay 0 check yes"]
-    else:
-        L.append(f"neighbor {cutoff / 2:.6g} nsq")
-    L += ["", "# fibers: molecule ID = fiber number, atom type = material"]
-    for n, f in enumerate(fibers, start=1):
-        a = plan["first_id"][n - 1]
-        L.append(f"#   fiber {n}: atoms {a}:{a + len(f.points) - 1}")
-    several = len(mat_list) > 1
-    if several:
-        for k, n in enumerate(mat_names, 1):
-            L.append(f"group fibers_{n} type {k}")
-    # held ends: one group (and fix move) per hold velocity, so many fibers need few groups
-    by_velocity: dict[tuple, list] = {}
-    for n, ends in enumerate(plan["held"], start=1):
-        for e in ends:
-            by_velocity.setdefault((e["hold"], tuple(e["velocity"])), []).append((n, e))
-    held_groups = []
-    for k, ((hold, vel), ends) in enumerate(by_velocity.items(), start=1):
-        g = hold if sum(h == hold for h, _ in by_velocity) == 1 else f"{hold}{k}"
-        held_groups.append((g, vel))
-        which = ", ".join(f"fiber {n} {e['end']} end" for n, e in ends)
-        ranges = " ".join(f"{e['ids'][0]}:{e['ids'][1]}" for _, e in ends)
-        L.append(f"group {g} id {ranges}      # {which}")
-    if held_groups:
-        L += [f"group held union {' '.join(g for g, _ in held_groups)}", "group free subtract all held"]
-    else:
-        L.append("group free union all")
-    if several:
-        for n in mat_names:
-            L.append(f"group free_{n} intersect free fibers_{n}")
-    L += ["", "# elastic bead-rod fibers (one fix beadrod per material); held beads moved by fix move, the rest"
-              " integrated"]
-    for fid, grp, _, m in plan["beadrod"]:
-        L.append(f"fix {fid} {grp} beadrod {m.youngs:g} nu {m.poisson:g} dtcheck {sc.dtcheck} "
-                 f"strain/max {sc.strain_max:g} speed/max {sc.speed_max:g}")
-    for g, vel in held_groups:
-        L.append(f"fix move_{g} {g} move linear " + " ".join(f"{v:.9g}" for v in vel))
-    L.append("fix nve free nve/bpm/sphere")
-    gvec = np.asarray(sc.gravity, float)
-    if np.linalg.norm(gvec) > 0:
-        gn = float(np.linalg.norm(gvec))
-        L.append(f"fix grav free gravity {gn:.9g} vector " + " ".join(f"{c / gn:.9g}" for c in gvec))
-    if sc.field is not None:
-        L.append(f"fix drag free cfd/drag field.vtk drag {sc.field.drag} torque {sc.field.torque} "
-                 f"outside {sc.field.outside}")
-    for wf in plan["wall_fixes"]:
-        files = " ".join(f"walls/{sc.walls[i].name}.stl" for i in wf["walls"])
-        L.append(f"fix {wf['id']} {wf['group']} wall/mesh {files} {wf['keywords']}")
-    refs = " ".join(dict.fromkeys(r for _, r, *_ in plan["outputs"]))
-    L += ["",
-          f"# thermo columns: {', '.join(label for label, *_ in plan['outputs'])} (docs/outputs.md)",
-          f"dump traj all custom {dump_every} fibers.dump {DUMP_COLUMNS}",
-          "dump_modify traj sort id format float %.9g",
-          f"timestep {dt:.6g}",
-          f"thermo_style custom step time {refs}",
-          "thermo_modify format float %.9g norm no",
-          f"thermo {thermo_every}",
-          "run ${nsteps}",
-          "write_dump all custom final.dump id mol x y z vx vy vz modify sort id format float %.17g",
-          'print "SCENE_DONE steps ${nsteps}"']
-    return "\n".join(L) + "\n"
-
-
-@dataclass
-class SceneFiles:
-    """A written general scene."""
-
-    folder: pathlib.Path
-    input: pathlib.Path
-    data: pathlib.Path
-    meta: pathlib.Path
-
-    def info(self) -> dict:
-        return json.loads(self.meta.read_text())
-
-    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False) -> dict:
-        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun)."""
-        from . import run as vf_run
-
-        info = self.info()
-        var = {} if nsteps is None else {"nsteps": int(nsteps)}
-        values: dict[str, float] = {}
-        if nprocs == 1:
-            import os
-
-            cwd = os.getcwd()
-            os.chdir(self.folder)       # the input names its files relative to its folder
-            lmp = vf_run.lammps(screen=screen, log="log.lammps")
-            try:
-                for k, v in var.items():
-                    lmp.command(f"variable {k} index {v}")
-                lmp.file("in.scene")
-                step = int(lmp.get_thermo("step"))
-                for label, o in info["outputs"].items():
-                    values[label] = outputs.extract(lmp, o["fix"], o["style"], o["name"], o["wall"], o["n_walls"])
-            finally:
-                lmp.close()
-                os.chdir(cwd)
-        else:
-            from .demo import thermo_table
-
-            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder)
-            table = thermo_table(self.folder / "log.lammps")
-            step = int(table["Step"][-1])
-            values = {label: float(table[o["ref"]][-1]) for label, o in info["outputs"].items()}
-        ids, x, v = _read_final(self.folder / "final.dump")
-        return {"ids": ids, "x": x, "v": v, "step": step, "outputs": values, "info": info}
-
-
-def _read_final(path: pathlib.Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    lines = path.read_text().splitlines()
-    k = next(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
-    cols = lines[k].split()[2:]
-    a = np.array([[float(t) for t in ln.split()] for ln in lines[k + 1:] if ln.strip()])
-    c = {n: i for i, n in enumerate(cols)}
-    return (a[:, c["id"]].astype(int), a[:, [c["x"], c["y"], c["z"]]], a[:, [c["vx"], c["vy"], c["vz"]]])
+        return self.write(out or f"{self.name}-run", force).run(nsteps=nsteps, nprocs=nprocs, screen=screen)
