@@ -8,6 +8,7 @@ import pathlib
 import numpy as np
 import pytest
 
+import vortexfiber
 from vortexfiber import cli, fiber, general, materials, scenefile
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
@@ -103,7 +104,11 @@ def test_duct_file_itself_is_fine(tmp_path, capsys):
     (tmp_path / "duct.stl").write_bytes((EXAMPLES / "duct" / "duct.stl").read_bytes())
     (tmp_path / "ok.toml").write_text(DUCT)
     assert cli.main(["run-scene", str(tmp_path / "ok.toml"), "--out", str(tmp_path / "o"), "--write-only"]) == 0
-    assert (tmp_path / "o" / "in.scene").is_file()
+    assert (tmp_path / "o" / "in.scene").is_file() and not (tmp_path / "o" / "log.lammps").exists()
+    assert cli.main(["run-scene", str(tmp_path / "ok.toml"), "--out", str(tmp_path / "o"), "--force",
+                     "--steps", "10", "-np", "2"]) == 0
+    assert "10 steps, 31 beads; max_strain " in capsys.readouterr().out
+    assert vortexfiber.Scene is general.Scene
 
 
 @pytest.mark.parametrize("old,new,expect", [

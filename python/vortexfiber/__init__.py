@@ -3,7 +3,9 @@
 The data flow one way, one module per step, each handing a file to the next:
 :mod:`~vortexfiber.geometry` (nozzle walls, STL through :mod:`~vortexfiber.stl`) ->
 :mod:`~vortexfiber.field` (CFD import, analytic fields, the field grid) -> :mod:`~vortexfiber.fiber`
-(fibers and LAMMPS data files) and :mod:`~vortexfiber.scene` (the nozzle scene's input) ->
+(fibers and LAMMPS data files) and :mod:`~vortexfiber.scene` (the nozzle scene's input; any
+other scene: :class:`vortexfiber.Scene`, :mod:`~vortexfiber.general`, from TOML files by
+:mod:`~vortexfiber.scenefile`) ->
 :mod:`~vortexfiber.run` (LAMMPS in-process or as ``lmp``; :mod:`~vortexfiber.sweep` for several
 conditions) -> :mod:`~vortexfiber.analysis` (MDAnalysis) -> :mod:`~vortexfiber.plot`;
 :mod:`~vortexfiber.demo` runs the chain end to end. Known answers for the tests:
@@ -26,3 +28,13 @@ def plugin_path() -> pathlib.Path:
             f"vortexfiber plug-in not found at {path}: install the package with 'pip install .'"
         )
     return path
+
+
+def __getattr__(name: str):
+    """``vortexfiber.Scene``: the general scene, imported on first use (``import lammps`` loads
+    this package through the plug-in hook and must stay light)."""
+    if name == "Scene":
+        from .general import Scene
+
+        return Scene
+    raise AttributeError(f"module 'vortexfiber' has no attribute {name!r}")
