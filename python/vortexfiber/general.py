@@ -19,10 +19,10 @@ import numpy as np
 
 from . import fiber as vf_fiber
 from . import geometry, materials, stl
-from .scene_input import SceneFiles, input_text, plan
 from .field import AIR_DENSITY, AIR_VISCOSITY, from_function
 from .field.grid import Grid
 from .scene import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, check_folder, clear_outputs
+from .scene_input import SceneFiles, input_text, plan
 
 UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
 WALL_MODELS = ("impulse", "hertz")
@@ -110,6 +110,8 @@ class Wall:
         if (self.file is None) == (self.box is None):
             raise ValueError(f"{where}: give either file (an STL) or box (xlo, xhi, ylo, yhi, zlo, zhi)")
         _choice(self.units, tuple(UNITS), f"{where} units")
+        if self.box is not None and self.units != "m":
+            raise ValueError(f"{where}: a box is given in metres; units is for an STL file")
         _vec(self.offset, f"{where} offset")
         if isinstance(self.friction, bool) or not isinstance(self.friction, (int, float)) or not self.friction >= 0:
             raise ValueError(f"{where} friction must be a number >= 0, got {self.friction!r}")
@@ -203,6 +205,15 @@ class Field:
             _vec(self.origin, "field origin")
         elif self.gradient is not None:
             raise ValueError(f"field gradient is for type 'linear', not {self.type!r}")
+        if self.type != "linear" and np.any(np.asarray(self.origin, float) != 0):
+            raise ValueError(f"field origin is for type 'linear', not {self.type!r}")
+        if self.type in ("grid", "cfd") and np.any(np.asarray(self.velocity, float) != 0):
+            raise ValueError(f"field velocity is for the analytic types uniform and linear, not {self.type!r} "
+                             f"(the file gives it)")
+        if self.type == "grid" and (self.bounds is not None or self.spacing is not None):
+            raise ValueError("field type 'grid' is used as the file has it: bounds and spacing are for the other types")
+        if self.type in ("uniform", "linear") and (self.length_scale != 1.0 or np.any(np.asarray(self.offset) != 0)):
+            raise ValueError(f"field length_scale and offset place a file (types grid and cfd), not type {self.type!r}")
 
     def grid(self, base: pathlib.Path, default_bounds: np.ndarray) -> Grid:
         """The field grid in the scene's frame."""
@@ -486,6 +497,10 @@ class Scene:
             self.field = Field(**self.field)
         self.materials = {k: m if isinstance(m, materials.Material) else materials.Material(**m)
                           for k, m in self.materials.items()}
+        for k in self.materials:
+            if not (isinstance(k, str) and k.isidentifier()):
+                raise ValueError(f"material name {k!r} must be a word of letters, digits and _ (it names "
+                                 f"LAMMPS groups and fixes)")
         for k, f in enumerate(self.fibers, start=1):
             f.check(f"fiber set {k}")
             f.material_of(self.materials)

@@ -62,6 +62,9 @@ def plan(sc, fibers, mat_list, mat_names, sets) -> dict:
         if wall_sel is not None and (style != "wall/mesh" or wall_sel not in wall_names):
             raise ValueError(f"output {item!r}: {wall_sel!r} is not a wall of the scene "
                              f"({', '.join(wall_names) or 'none'}){materials.closest(wall_sel, wall_names)}")
+        if wall_sel is not None and name not in outputs.WALL_MESH_PER_WALL:
+            raise ValueError(f"output {item!r}: {name} counts all walls of a fix; a single wall has "
+                             f"{', '.join(outputs.WALL_MESH_PER_WALL)}")
         if style == "beadrod":
             for fid, _, mname, _ in br:
                 add(name if not several else f"{mname}.{name}", fid, style, name)
@@ -85,7 +88,8 @@ def plan(sc, fibers, mat_list, mat_names, sets) -> dict:
 
 
 def input_text(sc, lay: dict, fibers, mat_list, mat_names, dt: float, nsteps: int, dump_every: int,
-           thermo_every: int) -> str:
+               thermo_every: int) -> str:
+    """The text of ``in.scene``."""
     from . import plugin_path
 
     try:
