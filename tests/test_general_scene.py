@@ -127,7 +127,7 @@ def test_duct_file_itself_is_fine(tmp_path, capsys):
     ('[[walls]]', '[materials.my-fiber]\ndiameter = 2e-5\ndensity = 1000.0\nyoungs = 1e9\n\n[[walls]]',
      ["material name 'my-fiber' must be a word"]),
     ("position = [1.0e-3, 0.0, 0.2e-3]", "position = [1.0e-3, 0.0, 1.5e-3]",
-     ["fiber 1 (fiber set 1) bead 1", "starts inside wall 'duct': behind its triangles"]),
+     ["fiber 1 (fiber set 1) bead 3", "starts inside wall 'duct': behind its triangles"]),   # 1, 2 held
     ("position = [1.0e-3, 0.0, 0.2e-3]", "position = [1.0e-3, 0.0, 0.995e-3]",
      ["starts inside wall 'duct': overlapping it"]),
     ("position = [1.0e-3, 0.0, 0.2e-3]", "position = [4.0e-3, 0.0, 0.2e-3]",
@@ -146,7 +146,7 @@ def test_missing_field_export_and_masked_start(tmp_path, capsys):
     assert "field cfd: file exprt.txt not found" in err
     # the same export placed away from the fiber: its start lies outside the fluid
     (tmp_path / "export.txt").write_bytes((EXAMPLES / "fluent_export/export.txt").read_bytes())
-    with pytest.raises(ValueError, match=r"fiber 1 \(fiber set 1\) bead 1 .* lies outside the field grid"):
+    with pytest.raises(ValueError, match=r"fiber 1 \(fiber set 1\) bead 3 .* lies outside the field grid"):
         sc = scenefile.from_dict(_toml(text.replace("offset = [0.0, 0.0, 0.0]", "offset = [0.0, 5e-3, 0.0]")),
                                  tmp_path)
         sc.write(tmp_path / "o")
@@ -247,9 +247,9 @@ def test_linear_field_and_box_walls(tmp_path):
     from vortexfiber import stl
 
     tris = parts["walls"][0]
-    dist, behind = stl.wall_clearance(tris, np.array([[0.5e-3, 0, 0], [3e-3, 0, 0], [0.5e-3, 0, 0.99e-3]]))
+    dist, behind, _ = stl.wall_clearance(tris, np.array([[0.5e-3, 0, 0], [3e-3, 0, 0], [0.5e-3, 0, 0.99e-3]]))
     assert list(behind) == [False, True, False]
-    np.testing.assert_allclose(dist, [1e-3, 1e-3, 1e-5], rtol=1e-9)
+    np.testing.assert_allclose(dist, [1e-3, 1e-3, 1e-5], rtol=1e-5)      # a single-precision STL
 
 
 def test_walls_alike_share_one_fix(tmp_path):
@@ -286,3 +286,32 @@ def test_fiber_contact_keeps_crossed_fibers_apart(tmp_path, contact):
         assert "pair_style granular" in (tmp_path / "c" / "in.scene").read_text()
     else:
         assert z1 > 1e-5 and z2 < -1e-5                  # passed through
+
+
+def test_nozzle_walls_checked_as_the_fix_checks_them(tmp_path, repo=REPO):
+    """The nozzle scene's fiber and walls as a general scene: housing and spindle in one fix pass
+    the check and run; in two fixes (different friction) the check refuses bead 16 (just above the
+    spindle's open bore rim, shielded only by the housing's tip face), and so does the fix."""
+    from vortexfiber import run, scene
+
+    ns = scene.NozzleScene()
+    f = ns.fiber()
+    walls = [general.Wall(name="housing", file=str(repo / "meshes/B/housing.stl"), units="mm"),
+             general.Wall(name="spindle", file=str(repo / "meshes/B/spindle.stl"), units="mm")]
+    fs = general.FiberSet(shape="polyline", vertices=f.points.tolist(), n_rods=f.n_rods,
+                          first_end={"hold": "drawn", "beads": ns.n_held(f), "velocity": [0, -6.5, 0]})
+    sc = general.Scene(fibers=[fs], walls=walls, gravity=(0, -9.81, 0), name="nozzle")
+    files = sc.write(tmp_path / "one")
+    assert (files.folder / "walls/housing.stl").read_bytes()[84:] == (repo / "meshes/B/housing.stl").read_bytes()[84:]
+    assert files.run(nsteps=20)["step"] == 20
+    walls[1].friction = 0.5
+    with pytest.raises(ValueError, match=r"bead 16 at .* starts inside wall 'housing': behind its triangles"):
+        sc.write(tmp_path / "two")
+    text = files.input.read_text()
+    line = next(ln for ln in text.splitlines() if "wall/mesh" in ln)
+    keys = line.split("walls/spindle.stl ")[1]
+    split = f"fix wall free wall/mesh walls/housing.stl {keys}\nfix wall2 free wall/mesh walls/spindle.stl {keys}"
+    files.input.write_text(text.replace(line, split))
+    proc = run.run_script(files.input, {"nsteps": 1}, cwd=files.folder, check=False)
+    assert proc.returncode != 0
+    assert "bead 16 at" in proc.stdout + proc.stderr and "starts inside wall walls/housing.stl" in proc.stdout + proc.stderr

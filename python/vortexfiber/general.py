@@ -131,19 +131,23 @@ class Wall:
             raise ValueError(f"{where} rods must be true or false, got {self.rods!r}")
 
     def triangles(self, base: pathlib.Path) -> np.ndarray:
-        """The wall's triangles in metres, in the scene's frame."""
+        """The wall's triangles as the scene writes them: in its ``units``, moved by ``offset``,
+        rounded to the single precision of a binary STL (the fix reads these numbers)."""
         if self.box is not None:
-            return geometry.box_inside(_bounds(self.box, f"wall {self.name!r} box")) + _vec(self.offset, "offset")
-        path = _resolve(base, self.file, f"wall {self.name!r}")
-        try:
-            tris = stl.read_stl(path)
-        except ValueError as e:
-            raise ValueError(f"wall {self.name!r}: {e}") from None
-        return tris * UNITS[self.units] + np.asarray(self.offset, float)
+            tris = geometry.box_inside(_bounds(self.box, f"wall {self.name!r} box"))
+        else:
+            path = _resolve(base, self.file, f"wall {self.name!r}")
+            try:
+                tris = stl.read_stl(path)
+            except ValueError as e:
+                raise ValueError(f"wall {self.name!r}: {e}") from None
+        tris = tris + np.asarray(self.offset, float) / UNITS[self.units]
+        return tris.astype(np.float32).astype(float)
 
     def keywords(self, material: materials.Material) -> str:
         """The contact keywords of its fix wall/mesh (the bead's restitution data from the material)."""
-        words = [f"model {self.model}", f"friction {self.friction:g}", f"vy {self.vy}",
+        words = [f"units {self.units}"] if self.units != "m" else []
+        words += [f"model {self.model}", f"friction {self.friction:g}", f"vy {self.vy}",
                  f"bead {material.youngs:g} {material.poisson:g} {material.yield_strength:g} {material.density:g}"]
         if self.wall_modulus is not None:
             words.append("wall {:g} {:g}".format(*self.wall_modulus))
@@ -448,7 +452,7 @@ def _placement_test(wall_tris, clear_of, diameter: float):
     """A test for random placement: clear of every wall and of the beads placed so far."""
     def accept(p: np.ndarray) -> bool:
         for tris in wall_tris:
-            dist, behind = stl.wall_clearance(tris, p)
+            dist, behind, _ = stl.wall_clearance(tris, p)
             if np.any(behind) or np.any(dist < diameter):
                 return False
         if clear_of:
@@ -539,33 +543,46 @@ class Scene:
         ValueError naming the fiber and bead that starts in a wall or outside the field."""
         self.check()
         base = pathlib.Path(self.base)
-        walls = [w.triangles(base) for w in self.walls]
+        walls = [w.triangles(base) * UNITS[w.units] for w in self.walls]      # metres
+        # walls with the same contact keywords share a fix wall/mesh, whose start check sees them together
+        shared: dict[str, list[int]] = {}
+        for i, w in enumerate(self.walls):
+            shared.setdefault(w.keywords(materials.COTTON), []).append(i)
+        fix_walls = [(np.concatenate([walls[i] for i in idx]), np.repeat(idx, [len(walls[i]) for i in idx]))
+                     for idx in shared.values()]
         fibers, mats, sets = [], [], []
         for k, fs in enumerate(self.fibers, start=1):
             mat = fs.material_of(self.materials)
-            accept = _placement_test(walls, [f.points for f in fibers], mat.diameter) \
+            accept = _placement_test([t for t, _ in fix_walls], [f.points for f in fibers], mat.diameter) \
                 if fs.layout == "random" else None
             for f in fs.build(mat, accept):
                 fibers.append(f)
                 mats.append(mat)
                 sets.append(k)
                 if accept is not None:
-                    accept = _placement_test(walls, [g.points for g in fibers], mat.diameter)
+                    accept = _placement_test([t for t, _ in fix_walls], [g.points for g in fibers], mat.diameter)
+        free = []       # per fiber: the beads the walls and the drag act on (not the held ones)
         for n, (f, fs) in enumerate(zip(fibers, sets), start=1):
-            held = self.fibers[fs - 1].first_end, self.fibers[fs - 1].last_end
-            used = sum(e.beads for e in held if e.hold != "free")
+            first, last = self.fibers[fs - 1].first_end, self.fibers[fs - 1].last_end
+            used = sum(e.beads for e in (first, last) if e.hold != "free")
             if used > len(f.points):
                 raise ValueError(f"fiber {n} (fiber set {fs}) has {len(f.points)} beads, its held ends {used}")
-        for w, tris in zip(self.walls, walls):
-            for n, f in enumerate(fibers, start=1):
-                dist, behind = stl.wall_clearance(tris, f.points)
+            lo = first.beads if first.hold != "free" else 0
+            hi = len(f.points) - (last.beads if last.hold != "free" else 0)
+            free.append(np.arange(lo, hi))
+        for tris, owner in fix_walls:
+            for n, (f, idx) in enumerate(zip(fibers, free), start=1):
+                if not len(idx):
+                    continue
+                dist, behind, near = stl.wall_clearance(tris, f.points[idx])
                 bad = np.flatnonzero(behind | (dist < 0.5 * f.diameter * (1 - 1e-9)))
                 if len(bad):
-                    b = int(bad[0])
-                    why = "behind its triangles (inside the solid; normals point into the fluid)" if behind[b] \
-                        else f"overlapping it (distance {dist[b]:.6g} m < bead radius {0.5 * f.diameter:.6g} m)"
+                    j = int(bad[0])
+                    b, name = int(idx[j]), self.walls[owner[near[j]]].name
+                    why = "behind its triangles (inside the solid; normals point into the fluid)" if behind[j] \
+                        else f"overlapping it (distance {dist[j]:.6g} m < bead radius {0.5 * f.diameter:.6g} m)"
                     raise ValueError(f"fiber {n} (fiber set {sets[n - 1]}) bead {b + 1} at {f.points[b].tolist()} "
-                                     f"starts inside wall {w.name!r}: {why}")
+                                     f"starts inside wall {name!r}: {why}")
         allpts = np.vstack([f.points for f in fibers])
         grid = None
         if self.field is not None:
@@ -573,12 +590,14 @@ class Scene:
             lo, hi = np.min([p.min(axis=0) for p in pts], axis=0), np.max([p.max(axis=0) for p in pts], axis=0)
             margin = 2 * (self.field.spacing or 2e-4)
             grid = self.field.grid(base, np.column_stack([lo - margin, hi + margin]).ravel())
-            for n, f in enumerate(fibers, start=1):
-                s = grid.sample(f.points)
+            for n, (f, idx) in enumerate(zip(fibers, free), start=1):
+                if not len(idx):
+                    continue
+                s = grid.sample(f.points[idx])
                 out = np.flatnonzero(np.isnan(s["velocity"][:, 0]))
                 solid = np.flatnonzero(s["mask"] < 0.5) if "mask" in s else np.array([], int)
                 if len(out) or len(solid):
-                    b = int(out[0]) if len(out) else int(solid[0])
+                    b = int(idx[out[0] if len(out) else solid[0]])
                     why = (f"outside the field grid {np.round(grid.bounds, 9).tolist()}" if len(out)
                            else "in a solid cell of the field's mask (mask < 0.5)")
                     raise ValueError(f"fiber {n} (fiber set {sets[n - 1]}) bead {b + 1} at {f.points[b].tolist()} "
@@ -616,8 +635,8 @@ class Scene:
         data = vf_fiber.write_data(out / "fibers.data", fibers, atom_type=types, atom_types=len(mat_list))
         if self.walls:
             (out / "walls").mkdir(exist_ok=True)
-            for w, tris in zip(self.walls, parts["walls"]):
-                stl.write_stl(out / "walls" / f"{w.name}.stl", tris, name=w.name)
+            for w in self.walls:      # in the wall's units (the fix's units keyword)
+                stl.write_stl(out / "walls" / f"{w.name}.stl", w.triangles(pathlib.Path(self.base)), name=w.name)
         if parts["grid"] is not None:
             parts["grid"].write_vtk(out / "field.vtk", title=f"vortexfiber scene {self.name}: field {self.field.type}")
         text = input_text(self, lay, fibers, mat_list, mat_names, dt, nsteps, every(self.dump_interval, 20),

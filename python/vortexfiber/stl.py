@@ -106,15 +106,17 @@ def closest_points(tris, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.sum((p - q) ** 2, axis=-1), q
 
 
-def wall_clearance(tris, points: np.ndarray, chunk: int = 256) -> tuple[np.ndarray, np.ndarray]:
+def wall_clearance(tris, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Distance of each point (M, 3) to the triangles and whether it lies behind them (on the side
     away from the normals, which point into the fluid): the side of the nearest face, or at an edge
     or vertex of the mean normal of all equally near triangles, as ``fix wall/mesh check yes``
-    decides it. Returns (distance (M,), behind (M,) bool)."""
+    decides it (so walls that share a fix are tested together). Returns distance (M,), behind (M,)
+    bool and the index of the nearest triangle (M,)."""
     t = np.asarray(tris, float).reshape(-1, 3, 3)
     n = normals(t)
     pts = np.atleast_2d(np.asarray(points, float))
-    dist, behind = np.empty(len(pts)), np.zeros(len(pts), bool)
+    dist, behind, nearest = np.empty(len(pts)), np.zeros(len(pts), bool), np.zeros(len(pts), int)
+    chunk = max(1, 500_000 // len(t))          # points per pass: arrays of chunk x triangles
     for s in range(0, len(pts), chunk):
         p = pts[s:s + chunk]
         d2, q = closest_points(t, p)
@@ -123,8 +125,8 @@ def wall_clearance(tris, points: np.ndarray, chunk: int = 256) -> tuple[np.ndarr
         near = np.sqrt(d2) <= d[:, None] * (1 + 1e-9) + 1e-15
         nsum = near.astype(float) @ n
         g = p - q[np.arange(len(p)), k]
-        dist[s:s + chunk] = d
+        dist[s:s + chunk], nearest[s:s + chunk] = d, k
         side = np.sum(g * nsum, axis=1)
         # equally near triangles all round (a point on the axis of a faceted tube): no side
         behind[s:s + chunk] = side < -1e-9 * d * np.maximum(1.0, near.sum(axis=1))
-    return dist, behind
+    return dist, behind, nearest
