@@ -97,8 +97,8 @@ def from_dict(doc: dict, base: str | pathlib.Path = ".", path: str = "scene") ->
 
 
 def load(path: str | pathlib.Path) -> general.Scene:
-    """Read a scene file and check it (files, materials and keys; the bead placement is checked
-    when the scene is built or written)."""
+    """Read a scene file and check its keys and values (the files it names and the bead
+    placement are checked when the scene is built or written, still before LAMMPS starts)."""
     path = pathlib.Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"scene file {path} not found")
