@@ -105,6 +105,10 @@ def test_duct_file_itself_is_fine(tmp_path, capsys):
     (tmp_path / "ok.toml").write_text(DUCT)
     assert cli.main(["run-scene", str(tmp_path / "ok.toml"), "--out", str(tmp_path / "o"), "--write-only"]) == 0
     assert (tmp_path / "o" / "in.scene").is_file() and not (tmp_path / "o" / "log.lammps").exists()
+    from vortexfiber import run
+
+    proc = run.run_script(tmp_path / "o" / "in.scene", {"nsteps": 5}, cwd=tmp_path / "o")    # plain lmp -in
+    assert "SCENE_DONE steps 5" in proc.stdout
     assert cli.main(["run-scene", str(tmp_path / "ok.toml"), "--out", str(tmp_path / "o"), "--force",
                      "--steps", "10", "-np", "2"]) == 0
     assert "10 steps, 31 beads; max_strain " in capsys.readouterr().out
