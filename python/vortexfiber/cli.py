@@ -108,6 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     p_gen.add_argument("--steps", type=_whole_number_at_least_1, default=None,
                        help="steps to run (default: the scene's duration)")
     p_gen.add_argument("--write-only", action="store_true", help="write the scene's files, do not run it")
+    p_gen.set_defaults(parser=p_gen)
     p_sweep = sub.add_parser("sweep", help="run the nozzle scene for several conditions, one process each")
     p_sweep.add_argument("--conditions", type=_conditions, default="ABCDEFG",
                          help="conditions to run, each once (default ABCDEFG)")
@@ -152,7 +153,7 @@ def main(argv: list[str] | None = None) -> int:
     p_vtk.add_argument("--force", action="store_true", help="write into an --out that holds other files")
     args = parser.parse_args(argv)
     sub_parser = {"run": p_run, "demo": p_demo, "scene": p_scene, "sweep": p_sweep, "cfd": p_cfd,
-                  "meshes": p_mesh, "vtk": p_vtk, "run-scene": p_gen}.get(args.cmd)
+                  "meshes": p_mesh, "vtk": p_vtk}.get(args.cmd)
     try:
         return _command(args, sub_parser)
     except (ValueError, OSError, RuntimeError) as e:      # a failure while running: one clean message
@@ -207,6 +208,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
     if args.cmd == "run-scene":
         from . import scene, scenefile
 
+        sub_parser = args.parser
         out = args.out or f"{pathlib.Path(args.file).stem}-run"
         try:
             sc = scenefile.load(args.file)
