@@ -45,9 +45,17 @@ def test_values_and_similarity():
 
 
 def test_study_command(tmp_path, capsys):
-    doc = {"realisations": 20, "observables": {c: obs(3.0) for c in "ABCDEFG"}}
-    (tmp_path / "sweep.json").write_text(json.dumps(doc))
-    assert cli.main(["study", str(tmp_path)]) == 0
+    pert = {"kind": "bow", "delta": 1e-5, "unit": "deg", "seed": 0}
+    for name, conds in (("s1", "BCEF"), ("s2", "ADG")):
+        (tmp_path / name).mkdir()
+        doc = {"realisations": 20, "perturbation": pert, "observables": {c: obs(3.0) for c in conds}}
+        (tmp_path / name / "sweep.json").write_text(json.dumps(doc))
+    assert cli.main(["study", str(tmp_path / "s1"), str(tmp_path / "s2")]) == 0
     out = capsys.readouterr().out
     assert out.count("\n| Fig.") == len(study.STATEMENTS) and "20 realisations per condition" in out
+    assert "not run" not in out                      # the two sweeps hold all seven conditions
     assert "sweep.json" in cli_error(capsys, ["study", str(tmp_path / "none")])
+    assert "already in another sweep" in cli_error(capsys, ["study", str(tmp_path / "s1"), str(tmp_path / "s1")])
+    doc["realisations"] = 10
+    (tmp_path / "s2" / "sweep.json").write_text(json.dumps(doc))
+    assert "realisations (10) differs" in cli_error(capsys, ["study", str(tmp_path / "s1"), str(tmp_path / "s2")])

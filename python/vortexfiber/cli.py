@@ -155,7 +155,8 @@ def main(argv: list[str] | None = None) -> int:
     p_vtk.add_argument("--out", default=None, help="output folder (default FOLDER/paraview)")
     p_vtk.add_argument("--force", action="store_true", help="write into an --out that holds other files")
     p_study = sub.add_parser("study", help="judge the seed's statements on conditions A-G on an ensemble sweep")
-    p_study.add_argument("folder", help="a sweep folder (sweep.json) of 'sweep --realisations N'")
+    p_study.add_argument("folders", nargs="+", metavar="FOLDER",
+                         help="sweep folders (sweep.json) of 'sweep --realisations N'; several are merged by condition")
     args = parser.parse_args(argv)
     sub_parser = {"run": p_run, "demo": p_demo, "scene": p_scene, "sweep": p_sweep, "cfd": p_cfd,
                   "meshes": p_mesh, "vtk": p_vtk, "study": p_study}.get(args.cmd)
@@ -263,8 +264,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         from . import study
 
         try:
-            doc = study.load(args.folder)
-        except FileNotFoundError as e:
+            doc = study.load(*args.folders)
+        except (FileNotFoundError, ValueError) as e:
             sub_parser.error(str(e))
         print(study.markdown(doc), end="")
         return 0

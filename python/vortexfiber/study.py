@@ -12,7 +12,7 @@ Each of the seed's statements about conditions A-G becomes a test on the realisa
 - "X similar to Y": an interval of the difference across 0 is **consistent** (not a proof of
   equality), one that excludes 0 **contradicts**.
 
-``python -m vortexfiber study SWEEP_FOLDER`` prints the table in Markdown.
+``python -m vortexfiber study SWEEP_FOLDER [...]`` prints the table in Markdown.
 """
 from __future__ import annotations
 
@@ -126,9 +126,23 @@ def markdown(doc: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def load(folder: str | pathlib.Path) -> dict:
-    p = pathlib.Path(folder) / "sweep.json"
-    if not p.is_file():
-        raise FileNotFoundError(f"{folder} has no sweep.json: run 'python -m vortexfiber sweep --realisations N "
-                                f"--out {folder}' first")
-    return json.loads(p.read_text())
+def load(*folders: str | pathlib.Path) -> dict:
+    """The observables of one or several sweep folders (``sweep.json``), merged by condition: a
+    study run as several sweeps of the same scene (e.g. while CFD fields are still being made).
+    The sweeps must have the same realisations and perturbation, and no condition twice."""
+    doc: dict = {"observables": {}}
+    for folder in folders:
+        p = pathlib.Path(folder) / "sweep.json"
+        if not p.is_file():
+            raise FileNotFoundError(f"{folder} has no sweep.json: run 'python -m vortexfiber sweep --realisations N "
+                                    f"--out {folder}' first")
+        d = json.loads(p.read_text())
+        for key in ("realisations", "perturbation"):
+            if key in doc and d[key] != doc[key]:
+                raise ValueError(f"{folder}: its {key} ({d[key]}) differs from the other sweeps' ({doc[key]})")
+            doc[key] = d[key]
+        twice = set(d["observables"]) & set(doc["observables"])
+        if twice:
+            raise ValueError(f"{folder}: condition(s) {', '.join(sorted(twice))} already in another sweep")
+        doc["observables"].update(d["observables"])
+    return doc
