@@ -26,7 +26,7 @@ import math
 import numbers
 import pathlib
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Iterable
 
 import numpy as np
@@ -203,6 +203,15 @@ def separation_lines(ens: dict, n: int) -> list[str]:
     return lines
 
 
+def _analyse(folder: pathlib.Path, plots: bool):
+    """:func:`vortexfiber.demo.analyse` of one run in a worker process: its results (without the
+    kept frames) and summary."""
+    fe, s = analyse(folder, plots=plots)
+    res = fe.results
+    res.pop("frames", None)
+    return res, s
+
+
 def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jobs: int = 2,
               verbose: bool = True, force: bool = False, realisations: int = 1, perturbation: str = "bow",
               delta: float | None = None, seed: int = 0, **params) -> dict:
@@ -244,13 +253,14 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
         times = dict(zip(files, pool.map(one, files)))
     summaries: dict[str, list[dict]] = {c: [] for c in conds}
     results: dict[str, list] = {c: [] for c in conds}
-    for ck in files:
-        fe, s = analyse(files[ck].folder, plots=(n == 1))
+    with ProcessPoolExecutor(max_workers=jobs) as pool:     # the analysis is Python: one process per job
+        analysed = list(pool.map(_analyse, [files[ck].folder for ck in files], [n == 1] * len(files)))
+    for ck, (res, s) in zip(files, analysed):
         s["lammps_wall_time_s"] = times[ck]
         s["realisation"] = ck[1]
         s["scene_perturbation"] = {k: getattr(scenes[ck], k) for k in ("bow_azimuth", "shape_noise", "shape_seed")}
         summaries[ck[0]].append(s)
-        results[ck[0]].append(fe.results)
+        results[ck[0]].append(res)
     values = {c: [observables(s) for s in rows] for c, rows in summaries.items()}
     ens = ensemble_statistics(values, seed=seed)
     plot.conditions({c: results[c][0] for c in conds}, out / "conditions_z.png")
