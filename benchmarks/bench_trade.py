@@ -4,7 +4,8 @@ docs/performance.md, "The speed/accuracy trade").
 Every variant changes one knob of the reference scene (condition B, 105 rods, 0.8 x the stable
 step, drag ``paper``, impulse walls, 0.2 mm field grid on the medium-mesh CFD field) and runs the
 same ensemble (``--realisations`` N, the initial bow turned by k x 1e-5 deg) in the same session as
-the reference, so the cost ratio is measured against a peer. For each observable the table gives
+the reference, so the cost ratio is measured against a peer; the cost is the CPU time of the
+LAMMPS runs (their logs' loop time x CPU use), which a loaded machine does not distort. For each observable the table gives
 the shift of the ensemble mean in units of the reference ensemble's standard deviation, and whether
 the Welch 95 % interval of the difference excludes 0 ("*"). A variant whose runs stop with an error
 (a guard of fix beadrod, say) is listed with the error.
@@ -17,6 +18,7 @@ import argparse
 import json
 import math
 import pathlib
+import re
 import statistics
 import tempfile
 import time
@@ -55,19 +57,31 @@ def variants(cfd_dir: pathlib.Path | None) -> dict[str, dict]:
     return v
 
 
+def lammps_cpu_seconds(log: pathlib.Path) -> float:
+    """CPU time of a LAMMPS run from its log: loop time x CPU use (robust to a loaded machine,
+    where wall times of runs made at different moments are not comparable)."""
+    text = log.read_text(errors="replace")
+    loop = re.findall(r"Loop time of ([\d.eE+-]+) on", text)
+    cpu = re.findall(r"([\d.]+)% CPU use", text)
+    if not loop or not cpu:
+        raise ValueError(f"{log}: no 'Loop time' / 'CPU use' line (the run did not finish)")
+    return float(loop[-1]) * float(cpu[-1]) / 100.0
+
+
 def run_variant(name: str, params: dict, n: int, jobs: int, duration: float | None, base: dict,
                 tmp: pathlib.Path) -> dict:
     p = base | params
     if duration:
         p["duration"] = duration
     t = time.perf_counter()
+    out = tmp / name.replace(" ", "_").replace(",", "")
     try:
-        doc = run_sweep(tmp / name.replace(" ", "_").replace(",", ""), "B", jobs=jobs, verbose=False,
-                        realisations=n, **p)
+        doc = run_sweep(out, "B", jobs=jobs, verbose=False, realisations=n, **p)
     except Exception as e:   # noqa: BLE001 - a variant that fails is a result of this table
         return {"error": str(e).strip().splitlines()[-1][:200], "wall_s": time.perf_counter() - t}
     runs = doc["runs"]["B"]
-    return {"values": doc["observables"]["B"], "lammps_s": [r["lammps_wall_time_s"] for r in runs],
+    return {"values": doc["observables"]["B"],
+            "lammps_cpu_s": [lammps_cpu_seconds(f) for f in sorted(out.glob("B/r*/log.lammps"))],
             "complete": sum(bool(r["complete"]) for r in runs), "wall_s": time.perf_counter() - t}
 
 
@@ -77,15 +91,15 @@ def column(values: list[dict], key: str) -> list[float]:
 
 def table(res: dict[str, dict], n: int) -> str:
     ref = res["reference"]
-    t_ref = statistics.mean(ref["lammps_s"])
-    head = "| variant | cost (x reference) | " + " | ".join(label for _, label, _ in KEYS) + " |"
+    t_ref = statistics.mean(ref["lammps_cpu_s"])
+    head = "| variant | LAMMPS CPU time (x reference) | " + " | ".join(label for _, label, _ in KEYS) + " |"
     lines = [head, "|---|---:|" + "---:|" * len(KEYS)]
 
     def spread(k: str, s: float) -> str:
         a = column(ref["values"], k)
         return f"{np.mean(a) * s:.3g} +- {np.std(a, ddof=1) * s:.2g}" if len(a) > 1 else f"({len(a)}/{n} defined)"
 
-    lines.append("| reference: mean +- sd | 1.00 | " + " | ".join(spread(k, s) for k, _, s in KEYS) + " |")
+    lines.append(f"| reference: mean +- sd | 1.00 ({t_ref:.1f} s) | " + " | ".join(spread(k, s) for k, _, s in KEYS) + " |")
     for name, r in res.items():
         if name == "reference":
             continue
@@ -102,7 +116,7 @@ def table(res: dict[str, dict], n: int) -> str:
             c = stats.compare(a, b)
             shift = c["difference"] / sd if sd > 0 else (0.0 if c["difference"] == 0 else math.inf)
             cells.append(f"{shift:+.2f}{'*' if c['separated'] else ''}")
-        cost = statistics.mean(r["lammps_s"]) / t_ref
+        cost = statistics.mean(r["lammps_cpu_s"]) / t_ref
         lines.append(f"| {name} | {cost:.2f} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

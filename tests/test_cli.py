@@ -152,3 +152,17 @@ def test_failure_while_running_is_a_clean_message(tmp_path, monkeypatch, capsys)
     err = capsys.readouterr().err
     assert err.splitlines()[0] == "vortexfiber sweep: error: LAMMPS failed (lmp -in in.nozzle):"
     assert "ERROR: Fix beadrod: time step too large" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("preset, beads", [("default", 106), ("fast", 53), ("accurate", 211)])
+def test_scene_presets(tmp_path, preset, beads):
+    """--preset sets the rods per fiber (docs/performance.md: the measured speed/accuracy trade)."""
+    out = tmp_path / preset
+    assert cli.main(["scene", "--out", str(out), "--field", "surrogate", "--preset", preset]) == 0
+    info = json.loads((out / "scene.json").read_text())
+    assert info["fiber"]["beads"] == beads and info["scene"]["rod_length"] == {"default": 1e-4, "fast": 2e-4,
+                                                                                  "accurate": 5e-5}[preset]
+
+
+def test_unknown_preset(capsys):
+    assert "argument --preset: invalid choice: 'quick'" in cli_error(capsys, ["scene", "--preset", "quick"])

@@ -129,6 +129,9 @@ def main(argv: list[str] | None = None) -> int:
                          help="with --field cfd: the CFD folders are DIR/cfd-<condition> (default ./cfd-<condition>; "
                               "the shipped field of B is used where it applies)")
     for p in (p_demo, p_scene, p_sweep):
+        p.add_argument("--preset", choices=("default", "fast", "accurate"), default="default",
+                       help="speed/accuracy preset: fast (52 rods, 0.38x the time, first amplitude about 23 %% "
+                            "off: quick looks), accurate (210 rods, 3.9x); docs/performance.md")
         p.add_argument("--field", type=_field, default=None if p is not p_sweep else "surrogate",
                        metavar="cfd|surrogate|FILE",
                        help="flow field: cfd (shipped for B, else the one computed before in cfd-<condition>, else "
@@ -193,7 +196,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             scene.check_folder(args.out, args.force)
         except FileExistsError as e:
             sub_parser.error(str(e))
-        run_demo(pathlib.Path(args.out), force=args.force, field_source=_default_field(args.field, "B", sub_parser))
+        run_demo(pathlib.Path(args.out), force=args.force, field_source=_default_field(args.field, "B", sub_parser),
+                 **scene.preset(args.preset))
         return 0
     if args.cmd == "scene":
         from . import scene
@@ -203,7 +207,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             return 0
         try:
             field = _default_field(args.field, args.condition, sub_parser)
-            sc = scene.NozzleScene(condition=args.condition, field_source=field)
+            sc = scene.NozzleScene(condition=args.condition, field_source=field, **scene.preset(args.preset))
             scene.check_folder(args.out, args.force)
         except (ValueError, FileExistsError) as e:
             sub_parser.error(str(e))
@@ -233,11 +237,12 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         print(f"{files.folder}: {res['step']} steps, {len(res['ids'])} beads; {shown}")
         return 0
     if args.cmd == "sweep":
+        from . import scene
         from .sweep import check_sweep, run_sweep
 
         extra = {} if args.duration is None else {"duration": args.duration}
         extra.update(realisations=args.realisations, perturbation=args.perturbation, delta=args.delta,
-                     seed=args.seed, field_source=args.field)
+                     seed=args.seed, field_source=args.field, **scene.preset(args.preset))
         if args.cfd_dir is not None:
             extra["cfd_root"] = args.cfd_dir
         try:

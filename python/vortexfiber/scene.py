@@ -52,6 +52,13 @@ STABLE_STEP_FACTOR = 0.85
 # times the speed of sound, which no air flow in the nozzle gives a fiber.
 STRAIN_LIMIT = 0.05
 SPEED_LIMIT = 1000.0
+# Speed/accuracy presets (--preset; measured on condition B's CFD field, 8 realisations each:
+# docs/performance.md, "The speed/accuracy trade"): scene parameters that override the defaults.
+# fast: 52 rods, 0.38x the LAMMPS time; its first amplitude is 0.28 mm (23 %) smaller, about 3
+# ensemble standard deviations, so it is for quick looks, not results. accurate: 210 rods,
+# 3.9x the time; the first amplitude moves by +1.6 sd from the default's 105 rods. (Halving the
+# time step moves no observable by more than 0.9 sd: the default step is converged.)
+PRESETS = {"default": {}, "fast": {"rod_length": 2e-4}, "accurate": {"rod_length": 5e-5}}
 DUMP_COLUMNS = "id mol type diameter mass x y z vx vy vz omegax omegay omegaz fx fy fz"
 # the fix outputs in the thermo columns (vortexfiber.outputs; walls: 0 housing, 1 spindle)
 WALLS = ("housing", "spindle")
@@ -546,6 +553,13 @@ def write(out: str | pathlib.Path, scene: NozzleScene | None = None, force: bool
     meta_path = out / "scene.json"
     meta_path.write_text(json.dumps(meta, indent=1) + "\n")
     return SceneFiles(out, inp, data, field_path, meshdir, out / "nozzle.dump", out / "log.lammps", meta_path)
+
+
+def preset(name: str) -> dict:
+    """The scene parameters of a speed/accuracy preset (:data:`PRESETS`)."""
+    if name not in PRESETS:
+        raise ValueError(f"unknown preset {name!r}: choose from {', '.join(PRESETS)}")
+    return dict(PRESETS[name])
 
 
 def _cfd_or_file_grid(scene: NozzleScene) -> tuple[Grid, str]:
