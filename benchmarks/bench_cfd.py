@@ -3,11 +3,14 @@
 1. ``--study DIR...``: the table of finished ``vortexfiber cfd`` folders (cells, iterations, time,
    memory, characteristic speed, area-weighted mean speed on the cross-sections y = +0.5 ... -3.5 mm
    (seed Fig. 10) and the deviation of each mesh from the finest one given).
-2. ``--drag-cost``: the cost of fix cfd/drag in the nozzle scene (condition B, first ``--steps``
+2. ``--conditions DIR...``: one row per condition (geometry, cost, characteristic speeds, suction,
+   counterflow, Mach number).
+3. ``--drag-cost``: the cost of fix cfd/drag in the nozzle scene (condition B, first ``--steps``
    steps) on the shipped CFD grid against the surrogate grid, alternating, in one process.
 
     PYTHONPATH=python python benchmarks/bench_cfd.py --study cfd-B-coarse cfd-B-medium cfd-B-fine
     PYTHONPATH=python python benchmarks/bench_cfd.py --drag-cost --steps 3000
+    PYTHONPATH=python python benchmarks/bench_cfd.py --conditions cfd/cfd-A cfd/cfd-B ... cfd/cfd-G
 """
 from __future__ import annotations
 
@@ -49,6 +52,23 @@ def study(dirs: list[str]) -> None:
               f"{'-' if mem is None else f'{mem:.0f}'} | {s['characteristic_speed_m_s']['monitor_tip_zone']:.1f} | "
               f"{s['characteristic_speed_m_s']['grid_tip_zone']:.1f} | "
               + " | ".join(f"{sec[y]:.1f}" for y in ref) + f" | {dev:.1%} |")
+
+
+def conditions(dirs: list[str]) -> None:
+    """One row per finished condition folder: geometry, cost and the flow numbers (docs/cfd.md)."""
+    print("| condition | H, D, theta | mesh | cells | iterations | s/iteration | tip speed: mean of abs(U) (m/s) | "
+          "abs(mean U) on the grid (m/s) | fiber inlet suction (% of jets) | axis u_y 0.1 mm above the tip (m/s) | "
+          "Ma > 0.3 (% of fluid) |")
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for d in dirs:
+        s = json.loads((Path(d) / "summary.json").read_text())
+        nz = json.loads((Path(d) / "case" / "vortexfiber-case.json").read_text())["nozzle"]
+        f, cs = s["flow"], s["characteristic_speed_m_s"]
+        uy = f["axis_uy_m_s"][f"{-nz['H'] + 0.1:+.2f}"]
+        print(f"| {s['condition']} | {nz['H']}, {nz['D']}, {nz['theta']} | {s['mesh']} | {s['mesh_info']['cells']} | "
+              f"{s['solve']['iterations']} | {s['solve']['seconds_per_iteration']:.2f} | {cs['monitor_tip_zone']:.1f} | "
+              f"{cs['grid_tip_zone']:.1f} | {100 * f['fiber_inlet_flow_fraction_of_jets']:.1f} | {uy:+.1f} | "
+              f"{100 * s['mach']['fluid_volume_fraction_above_0.3']:.1f} |")
 
 
 def loop_time(files: scene.SceneFiles, steps: int) -> float:
@@ -96,12 +116,15 @@ def drag_cost(steps: int, rounds: int) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--study", nargs="+", default=None)
+    ap.add_argument("--conditions", nargs="+", default=None, help="finished cfd folders, one row each")
     ap.add_argument("--drag-cost", action="store_true")
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
     if args.study:
         study(args.study)
+    if args.conditions:
+        conditions(args.conditions)
     if args.drag_cost:
         drag_cost(args.steps, args.rounds)
 
