@@ -11,6 +11,7 @@ the Welch 95 % interval of the difference excludes 0 ("*"). A variant whose runs
 (a guard of fix beadrod, say) is listed with the error.
 
     PYTHONPATH=python python benchmarks/bench_trade.py --realisations 12 [--cfd-dir DIR] [--only NAME ...]
+        [--keep DIR] [--plot trade.png]; --from-dir DIR tabulates a kept run again
 """
 from __future__ import annotations
 
@@ -121,6 +122,52 @@ def table(res: dict[str, dict], n: int) -> str:
     return "\n".join(lines)
 
 
+def collect(folder: pathlib.Path, names: list[str]) -> dict[str, dict]:
+    """The results of variants already run in ``folder`` (one sub-folder per variant, as this
+    script writes them with ``--keep``), to tabulate again without running."""
+    res = {}
+    for name in names:
+        out = folder / name.replace(" ", "_").replace(",", "")
+        if not (out / "sweep.json").exists():
+            continue
+        doc = json.loads((out / "sweep.json").read_text())
+        res[name] = {"values": doc["observables"]["B"],
+                     "lammps_cpu_s": [lammps_cpu_seconds(f) for f in sorted(out.glob("B/r*/log.lammps"))],
+                     "complete": sum(bool(r["complete"]) for r in doc["runs"]["B"])}
+    return res
+
+
+def picture(res: dict[str, dict], path: pathlib.Path) -> None:
+    """Cost against the shift of each observable (reference standard deviations), one marker per
+    variant and observable."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ref = res["reference"]
+    t_ref = statistics.mean(ref["lammps_cpu_s"])
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    marks = "osD^v"
+    for j, (name, r) in enumerate((k, v) for k, v in res.items() if k != "reference" and "error" not in v):
+        cost = statistics.mean(r["lammps_cpu_s"]) / t_ref
+        for (key, label, _), m in zip(KEYS, marks):
+            a, b = column(r["values"], key), column(ref["values"], key)
+            if len(a) < 2 or len(b) < 2 or np.std(b, ddof=1) == 0:
+                continue
+            ax.scatter(cost, abs(np.mean(a) - np.mean(b)) / np.std(b, ddof=1), marker=m, color=f"C{j % 10}",
+                       label=label if j == 0 else None)
+        ax.annotate(name, (cost, 0), textcoords="offset points", xytext=(3, -12), fontsize=6, rotation=-30,
+                    color=f"C{j % 10}")
+    ax.axhline(1.0, color="k", lw=0.6, ls="--")
+    ax.set_xscale("log")
+    ax.set_xlabel("LAMMPS CPU time (x reference)")
+    ax.set_ylabel("|shift of the ensemble mean| (reference sd)")
+    ax.set_title("Speed/accuracy trade, condition B (marker: observable; dashed: one sd)", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--realisations", type=int, default=12)
@@ -131,6 +178,11 @@ def main() -> None:
                     help="folder with B-coarse/ and B-fine/ of 'vortexfiber cfd' (adds the CFD mesh variants)")
     ap.add_argument("--only", nargs="*", default=None, help="variants to run besides the reference")
     ap.add_argument("--json", type=pathlib.Path, default=None, help="write the raw results here")
+    ap.add_argument("--keep", type=pathlib.Path, default=None,
+                    help="run the variants in this folder (kept) instead of a temporary one")
+    ap.add_argument("--from-dir", type=pathlib.Path, default=None,
+                    help="do not run: tabulate the variants found in this folder (made with --keep)")
+    ap.add_argument("--plot", type=pathlib.Path, default=None, help="write the cost/shift picture (PNG) here")
     args = ap.parse_args()
     vs = variants(args.cfd_dir)
     if args.only:
@@ -139,18 +191,25 @@ def main() -> None:
             raise SystemExit(f"unknown variants {sorted(unknown)}; known: {list(vs)}")
         vs = {k: v for k, v in vs.items() if k == "reference" or k in args.only}
     base = {"field_source": args.field}
-    res = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for name, params in vs.items():
-            res[name] = run_variant(name, params, args.realisations, args.jobs, args.duration, base, pathlib.Path(tmp))
-            r = res[name]
-            what = f"error: {r['error']}" if "error" in r else f"{r['complete']}/{args.realisations} complete"
-            print(f"{name}: {what} in {r['wall_s']:.0f} s", flush=True)
+    if args.from_dir:
+        res = collect(args.from_dir, list(vs))
+    else:
+        res = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            where = args.keep or pathlib.Path(tmp)
+            where.mkdir(parents=True, exist_ok=True)
+            for name, params in vs.items():
+                res[name] = run_variant(name, params, args.realisations, args.jobs, args.duration, base, where)
+                r = res[name]
+                what = f"error: {r['error']}" if "error" in r else f"{r['complete']}/{args.realisations} complete"
+                print(f"{name}: {what} in {r['wall_s']:.0f} s", flush=True)
     if args.json:
         args.json.write_text(json.dumps(res, indent=1, default=float) + "\n")
     print(f"\n{args.realisations} realisations per variant, condition B, field {args.field}; shift of the ensemble "
           "mean in reference standard deviations (* : Welch 95 % interval of the difference excludes 0)\n")
     print(table(res, args.realisations))
+    if args.plot:
+        picture(res, args.plot)
 
 
 if __name__ == "__main__":
