@@ -48,10 +48,14 @@ def test_study_command(tmp_path, capsys):
     pert = {"kind": "bow", "delta": 1e-5, "unit": "deg", "seed": 0}
     for name, conds in (("s1", "BCEF"), ("s2", "ADG")):
         (tmp_path / name).mkdir()
-        doc = {"realisations": 20, "perturbation": pert, "observables": {c: obs(3.0) for c in conds}}
+        runs = {c: [{"free_end": {"n_cycles": 2, "cycles": {"wrap_angle": [30.0 + k, 40.0], "amplitude": [1e-3, 2e-3]}}}
+                    for k in range(3)] for c in conds}
+        doc = {"realisations": 20, "perturbation": pert, "observables": {c: obs(3.0) for c in conds}, "runs": runs}
         (tmp_path / name / "sweep.json").write_text(json.dumps(doc))
-    assert cli.main(["study", str(tmp_path / "s1"), str(tmp_path / "s2")]) == 0
+    assert cli.main(["study", str(tmp_path / "s1"), str(tmp_path / "s2"), "--figures", str(tmp_path / "fig")]) == 0
     out = capsys.readouterr().out
+    assert sorted(p.name for p in (tmp_path / "fig").iterdir()) == ["study_cycles_D.png", "study_cycles_H.png",
+                                                                    "study_cycles_theta.png"]
     assert out.count("\n| Fig.") == len(study.STATEMENTS) and "20 realisations per condition" in out
     assert "not run" not in out                      # the two sweeps hold all seven conditions
     assert "sweep.json" in cli_error(capsys, ["study", str(tmp_path / "none")])

@@ -160,6 +160,8 @@ def main(argv: list[str] | None = None) -> int:
     p_study = sub.add_parser("study", help="judge the seed's statements on conditions A-G on an ensemble sweep")
     p_study.add_argument("folders", nargs="+", metavar="FOLDER",
                          help="sweep folders (sweep.json) of 'sweep --realisations N'; several are merged by condition")
+    p_study.add_argument("--figures", default=None, metavar="DIR",
+                         help="also write the wrap angle and amplitude per cycle of the seed's groups (H, D, theta) here")
     args = parser.parse_args(argv)
     sub_parser = {"run": p_run, "demo": p_demo, "scene": p_scene, "sweep": p_sweep, "cfd": p_cfd,
                   "meshes": p_mesh, "vtk": p_vtk, "study": p_study}.get(args.cmd)
@@ -273,6 +275,10 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         except (FileNotFoundError, ValueError) as e:
             sub_parser.error(str(e))
         print(study.markdown(doc), end="")
+        if args.figures:
+            pathlib.Path(args.figures).mkdir(parents=True, exist_ok=True)
+            for f in study.cycle_figures(doc, args.figures):
+                print(f"wrote {f}")
         return 0
     if args.cmd == "vtk":
         from .vtkout import write_scene

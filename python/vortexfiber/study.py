@@ -130,7 +130,7 @@ def load(*folders: str | pathlib.Path) -> dict:
     """The observables of one or several sweep folders (``sweep.json``), merged by condition: a
     study run as several sweeps of the same scene (e.g. while CFD fields are still being made).
     The sweeps must have the same realisations and perturbation, and no condition twice."""
-    doc: dict = {"observables": {}}
+    doc: dict = {"observables": {}, "runs": {}}
     for folder in folders:
         p = pathlib.Path(folder) / "sweep.json"
         if not p.is_file():
@@ -145,4 +145,26 @@ def load(*folders: str | pathlib.Path) -> dict:
         if twice:
             raise ValueError(f"{folder}: condition(s) {', '.join(sorted(twice))} already in another sweep")
         doc["observables"].update(d["observables"])
+        doc["runs"].update(d.get("runs", {}))
     return doc
+
+
+# the seed's figure groups: one dimension varied about B
+GROUPS = {"H": "ABC", "D": "BDE", "theta": "BFG"}
+
+
+def cycle_figures(doc: dict, folder: str | pathlib.Path) -> list[pathlib.Path]:
+    """Wrap angle and amplitude per twist cycle with 95 % intervals for each of the seed's groups
+    (Figs. 19, 21, 23), from the runs recorded in the sweeps (no re-analysis)."""
+    from types import SimpleNamespace
+
+    from . import plot
+
+    folder = pathlib.Path(folder)
+    out = []
+    for name, conds in GROUPS.items():
+        ens = {c: [SimpleNamespace(cycles=r["free_end"]["cycles"], n_cycles=r["free_end"]["n_cycles"])
+                   for r in doc["runs"][c]] for c in conds if c in doc["runs"]}
+        if ens:
+            out.append(plot.ensemble_cycles(ens, folder / f"study_cycles_{name}.png"))
+    return out
