@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import stats
+from .stats import CONFIDENCE
 
 
 @dataclass(frozen=True)
@@ -114,10 +115,42 @@ def judge_all(doc: dict) -> list[dict]:
     return [judge(st, doc["observables"]) for st in STATEMENTS]
 
 
+TABLE = (("twist_cycles", "twist cycles", 1.0, ""), ("twist_cycles_before_bore", "cycles before the bore", 1.0, ""),
+         ("mean_amplitude", "mean amplitude", 1e3, "mm"), ("first_amplitude", "first amplitude", 1e3, "mm"),
+         ("first_trough", "first trough", 1e3, "mm"), ("mean_wrap_angle", "wrap angle", 1.0, "deg"),
+         ("bore_entry", "in the bore from", 1e3, "ms"), ("helical_end_speed", "end speed, helical phase", 1.0, "m/s"))
+
+
+def ensemble_table(doc: dict) -> str:
+    """Mean +- sd and the 95 % interval of the mean of each observable, one column per condition
+    ("(n/N)": defined in n of the N realisations), and P(best) by twist cycles and mean amplitude."""
+    vals = doc["observables"]
+    conds = sorted(vals)
+    lines = ["| observable | " + " | ".join(conds) + " |", "|---|" + "---:|" * len(conds)]
+    for key, label, scale, unit in TABLE:
+        cells = []
+        for c in conds:
+            x = _sample(vals, c, key, "")
+            if len(x) < 2:
+                cells.append(f"({len(x)}/{len(vals[c])})")
+                continue
+            lo, hi = stats.t_interval(x, CONFIDENCE)
+            part = "" if len(x) == len(vals[c]) else f" ({len(x)}/{len(vals[c])})"
+            cells.append(f"{np.mean(x) * scale:.2f} +-{np.std(x, ddof=1) * scale:.2f} "
+                         f"[{lo * scale:.2f}, {hi * scale:.2f}]{part}")
+        lines.append(f"| {label}{' (' + unit + ')' if unit else ''} | " + " | ".join(cells) + " |")
+    for key, label in (("twist_cycles", "P(best) by twist cycles"), ("mean_amplitude", "P(best) by mean amplitude")):
+        samples = {c: _sample(vals, c, key, "") for c in conds}
+        if all(len(v) > 1 for v in samples.values()):
+            pb = stats.prob_best(samples, higher_is_better=True)
+            lines.append(f"| {label} | " + " | ".join(f"{pb[c]:.2f}" for c in conds) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def markdown(doc: dict) -> str:
-    """The statements table of a sweep document (``sweep.json``)."""
+    """The ensemble table and the statements table of the merged sweeps (:func:`load`)."""
     n = doc["realisations"]
-    lines = [f"{n} realisations per condition; 95 % intervals.", "",
+    lines = [f"{n} realisations per condition; mean +- sd [95 % interval of the mean].", "", ensemble_table(doc),
              "| seed | statement | ensemble | verdict |", "|---|---|---|---|"]
     for r in judge_all(doc):
         st = r["statement"]
