@@ -80,6 +80,11 @@ def _default_field(field: str | None, condition: str, sub_parser: argparse.Argum
                      f"it now, --field FILE for your own, or --field surrogate (not CFD)")
 
 
+def _progress(args: argparse.Namespace) -> bool | None:
+    """--quiet: no progress display; else the default (on a terminal only)."""
+    return False if args.quiet else None
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="vortexfiber", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -148,6 +153,9 @@ def main(argv: list[str] | None = None) -> int:
     p_cfd.add_argument("--initial-from", default=None, metavar="DIR",
                        help="start from the solution of a finished 'cfd' folder of the same nozzle on another mesh "
                             "(mapFields), e.g. the fine mesh from the medium one")
+    for p in (p_demo, p_gen, p_sweep, p_cfd):
+        p.add_argument("--quiet", action="store_true",
+                       help="no progress display (it is shown only on a terminal anyway; docs/progress.md)")
     p_mesh = sub.add_parser("meshes", help="regenerate the nozzle STL walls of conditions A-G")
     p_mesh.add_argument("--out", default="meshes", help="output folder")
     p_vtk = sub.add_parser("vtk", help="write a run scene folder's ParaView files (fibers over time, walls, field)")
@@ -193,7 +201,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             scene.check_folder(args.out, args.force)
         except FileExistsError as e:
             sub_parser.error(str(e))
-        run_demo(pathlib.Path(args.out), force=args.force, field_source=_default_field(args.field, "B", sub_parser))
+        run_demo(pathlib.Path(args.out), force=args.force, field_source=_default_field(args.field, "B", sub_parser),
+                 progress=_progress(args))
         return 0
     if args.cmd == "scene":
         from . import scene
@@ -228,7 +237,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         if args.write_only:
             print(f"wrote {files.input}; run: cd {files.folder} && lmp -in {files.input.name}")
             return 0
-        res = files.run(nsteps=args.steps, nprocs=args.np)
+        res = files.run(nsteps=args.steps, nprocs=args.np, progress=_progress(args))
         shown = ", ".join(f"{k} {v:.6g}" for k, v in res["outputs"].items())
         print(f"{files.folder}: {res['step']} steps, {len(res['ids'])} beads; {shown}")
         return 0
@@ -244,7 +253,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             check_sweep(args.out, args.conditions, args.jobs, args.force, **extra)
         except (ValueError, FileExistsError) as e:
             sub_parser.error(str(e))
-        run_sweep(args.out, args.conditions, jobs=args.jobs, force=args.force, **extra)
+        run_sweep(args.out, args.conditions, jobs=args.jobs, force=args.force, progress=_progress(args), **extra)
         return 0
     if args.cmd == "cfd":
         from . import cfd
@@ -252,7 +261,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         try:
             cfd.run(args.condition, args.mesh, args.np, args.out or f"cfd-{args.condition}",
                     jet_speed=args.jet_speed or cfd.DEFAULT_JET_SPEED, iterations=args.iterations,
-                    initial_from=args.initial_from)
+                    initial_from=args.initial_from, progress=_progress(args))
         except cfd.OpenFOAMMissing as e:
             print(f"vortexfiber cfd: {e}", file=sys.stderr)
             return 3

@@ -166,10 +166,11 @@ def _text(s: dict) -> str:
 
 
 def run_demo(out: pathlib.Path | str = "vortexfiber-demo", condition: str = "B", duration: float | None = None,
-             verbose: bool = True, force: bool = False, **params) -> dict:
+             verbose: bool = True, force: bool = False, progress=None, **params) -> dict:
     """Write, run and analyse the nozzle scene in ``out``; returns the summary (also written to
     ``out/summary.json`` and ``out/summary.txt``). ``out`` must be new or empty unless ``force``
-    (then the older scene and results in it are removed first: :func:`vortexfiber.scene.write`)."""
+    (then the older scene and results in it are removed first: :func:`vortexfiber.scene.write`).
+    ``progress``: the LAMMPS run's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
     out = pathlib.Path(out)
     t0 = time.perf_counter()
     if duration is not None:
@@ -181,7 +182,7 @@ def run_demo(out: pathlib.Path | str = "vortexfiber-demo", condition: str = "B",
         info = files.scene_info()
         print(f"vortexfiber demo: condition {condition}, {info['run']['duration'] * 1e3:.2f} ms simulated in "
               f"{info['run']['nsteps']} steps; running LAMMPS (log: {files.log}) ...", flush=True)
-    scene.run(files, paraview=False)
+    scene.run(files, paraview=False, progress=progress)
     t2 = time.perf_counter()
     _, summary = analyse(out)
     t3 = time.perf_counter()

@@ -662,8 +662,10 @@ class Scene:
         return SceneFiles(out, inp, data, out / "general_scene.json")
 
     def run(self, out: str | pathlib.Path | None = None, nsteps: int | None = None, nprocs: int = 1,
-            force: bool = False, screen: bool = False) -> dict:
+            force: bool = False, screen: bool = False, progress=None) -> dict:
         """Write the scene into ``out`` (default ``<name>-run``) and run it: in this process on 1 rank, with
         ``run.run_script`` under mpirun on several. Returns the final bead positions and
-        velocities (by atom ID), the step and the named outputs' last values."""
-        return self.write(out or f"{self.name}-run", force).run(nsteps=nsteps, nprocs=nprocs, screen=screen)
+        velocities (by atom ID), the step and the named outputs' last values. ``progress``: see
+        :mod:`vortexfiber.progress`."""
+        return self.write(out or f"{self.name}-run", force).run(nsteps=nsteps, nprocs=nprocs, screen=screen,
+                                                                progress=progress)

@@ -11,6 +11,7 @@ from typing import Mapping, Sequence
 
 from . import plugin_path
 from ._lammps_hook import preload_mpi
+from .progress import RunProgress, run_process
 
 
 def lammps(screen: bool = False, log: str | None = None, extra_args: Sequence[str] = ()):
@@ -37,9 +38,11 @@ def _venv_tool(name: str) -> str:
 
 def run_script(script: str | pathlib.Path, variables: Mapping[str, object] | None = None, nprocs: int = 1,
                cwd: str | pathlib.Path | None = None, log: str | None = "log.lammps",
-               extra_args: Sequence[str] = (), check: bool = True, timeout: float | None = None
-               ) -> subprocess.CompletedProcess:
-    """Run ``lmp -in script`` (under ``mpirun -np nprocs`` if nprocs > 1) with ``-var`` pairs."""
+               extra_args: Sequence[str] = (), check: bool = True, timeout: float | None = None,
+               progress: "RunProgress | None" = None) -> subprocess.CompletedProcess:
+    """Run ``lmp -in script`` (under ``mpirun -np nprocs`` if nprocs > 1) with ``-var`` pairs.
+    With ``progress`` (a :class:`vortexfiber.progress.RunProgress`), LAMMPS writes its output
+    unbuffered and each line goes to it as it comes; the result is the same."""
     if isinstance(nprocs, bool) or not isinstance(nprocs, numbers.Integral) or nprocs < 1:
         raise ValueError(f"nprocs (MPI ranks) must be a whole number >= 1, got {nprocs!r}")
     if not pathlib.Path(script).is_file():
@@ -50,7 +53,13 @@ def run_script(script: str | pathlib.Path, variables: Mapping[str, object] | Non
     for k, v in (variables or {}).items():
         cmd += ["-var", str(k), str(v)]
     cmd += ["-log", log or "none"] + list(extra_args)
-    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    if progress is None:
+        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    else:
+        try:
+            proc = run_process(cmd + ["-nonbuf"], progress.feed, cwd=cwd, timeout=timeout)
+        finally:
+            progress.close()
     if check and proc.returncode != 0:
         tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-25:])
         raise RuntimeError(f"LAMMPS failed ({' '.join(cmd)}):\n{tail}")

@@ -575,13 +575,17 @@ def _cfd_or_file_grid(scene: NozzleScene) -> tuple[Grid, str]:
 
 
 def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extra: Sequence[str] = (),
-        paraview: bool = True) -> dict:
+        paraview: bool = True, progress=None) -> dict:
     """Run a written scene in this process (``vortexfiber.run.lammps``); returns the final state
     of the fiber (positions, velocities by atom ID), the wall impacts and the fix outputs. With
-    ``paraview``, the run's ParaView files are written to ``paraview/`` after it (:mod:`vortexfiber.vtkout`)."""
-    from . import run as vf_run
+    ``paraview``, the run's ParaView files are written to ``paraview/`` after it (:mod:`vortexfiber.vtkout`).
+    ``progress``: the progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
+    from . import progress as vf_progress, run as vf_run
 
-    lmp = vf_run.lammps(screen=screen, log=str(files.log))
+    info = files.scene_info()
+    display = vf_progress.for_run(False if screen else progress, nsteps or info["run"]["nsteps"],
+                                  info["run"]["dt"], f"condition {info['condition']}")
+    lmp = vf_run.lammps(screen=screen, log=str(files.log), extra_args=("-nonbuf",) if display else ())
     try:
         for k, v in files.variables().items():
             lmp.command(f"variable {k} index {v}")
@@ -589,7 +593,8 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
             lmp.command(f"variable nsteps index {int(nsteps)}")
         for c in extra:
             lmp.command(c)
-        lmp.file(str(files.input))
+        with vf_progress.following(files.log, display):
+            lmp.file(str(files.input))
         ids = np.asarray(lmp.numpy.extract_atom("id"))
         order = np.argsort(ids)
         n = lmp.get_natoms()

@@ -197,21 +197,25 @@ class SceneFiles:
     def info(self) -> dict:
         return json.loads(self.meta.read_text())
 
-    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False) -> dict:
-        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun)."""
-        from . import run as vf_run
+    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False, progress=None) -> dict:
+        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun). ``progress``: the
+        progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
+        from . import progress as vf_progress, run as vf_run
 
         info = self.info()
         var = {} if nsteps is None else {"nsteps": int(nsteps)}
+        display = vf_progress.for_run(False if screen else progress, nsteps or info["run"]["nsteps"],
+                                      info["run"]["dt"], info["name"])
         values: dict[str, float] = {}
         if nprocs == 1:
             cwd = os.getcwd()
             os.chdir(self.folder)       # the input names its files relative to its folder
-            lmp = vf_run.lammps(screen=screen, log="log.lammps")
+            lmp = vf_run.lammps(screen=screen, log="log.lammps", extra_args=("-nonbuf",) if display else ())
             try:
                 for k, v in var.items():
                     lmp.command(f"variable {k} index {v}")
-                lmp.file("in.scene")
+                with vf_progress.following("log.lammps", display):
+                    lmp.file("in.scene")
                 step = int(lmp.get_thermo("step"))
                 for label, o in info["outputs"].items():
                     values[label] = outputs.extract(lmp, o["fix"], o["style"], o["name"], o["wall"], o["n_walls"])
@@ -221,7 +225,7 @@ class SceneFiles:
         else:
             from .demo import thermo_table
 
-            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder)
+            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder, progress=display)
             table = thermo_table(self.folder / "log.lammps")
             step = int(table["Step"][-1])
             values = {label: float(table[o["ref"]][-1]) for label, o in info["outputs"].items()}

@@ -21,6 +21,7 @@ With MPI partitions instead of processes, by hand: write the folders with
 ``uloop``/``world`` variable selecting the folder (docs/nozzle_scene.md)."""
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import numbers
@@ -31,7 +32,7 @@ from typing import Iterable
 
 import numpy as np
 
-from . import geometry, plot, scene, stats
+from . import geometry, plot, progress as vf_progress, scene, stats
 from .demo import analyse
 from .run import run_script
 
@@ -214,7 +215,7 @@ def _analyse(folder: pathlib.Path, plots: bool):
 
 def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jobs: int = 2,
               verbose: bool = True, force: bool = False, realisations: int = 1, perturbation: str = "bow",
-              delta: float | None = None, seed: int = 0, **params) -> dict:
+              delta: float | None = None, seed: int = 0, progress=None, **params) -> dict:
     """Write and run the nozzle scene of each condition and realisation (``params`` are
     :class:`vortexfiber.scene.NozzleScene` fields, the same for all), analyse them and write
     ``out/sweep.json``, ``out/conditions_z.png`` (realisation 0 of each condition) and
@@ -225,7 +226,10 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     Every argument is checked before anything is written: the conditions (known, each once),
     ``jobs`` and ``realisations`` >= 1, the perturbation and its ``delta``, ``seed`` >= 0, the
     scene parameters, and ``out`` (new or empty; with ``force`` the results of an older sweep,
-    its sweep.json, plots and condition folders, are removed first)."""
+    its sweep.json, plots and condition folders, are removed first).
+
+    ``progress``: one line per running LAMMPS job and a bar of the finished runs
+    (:mod:`vortexfiber.progress`; default: on a terminal)."""
     scenes = check_sweep(out, conditions, jobs, force, realisations, perturbation, delta, seed, **params)
     delta = PERTURBATIONS[perturbation] if delta is None else float(delta)
     conds = list(dict.fromkeys(c for c, _ in scenes))
@@ -240,17 +244,26 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
 
     files = {ck: scene.write(folder(*ck), sc, force=force) for ck, sc in scenes.items()}
 
+    display = vf_progress.for_sweep(progress, len(files), jobs)
+    say = display.write if display else lambda msg: print(msg, flush=True)
+
     def one(ck: tuple[str, int]) -> float:
         t = time.perf_counter()
-        run_script(files[ck].input, cwd=files[ck].folder, log=files[ck].log.name)
+        label = f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 else "")
+        run = files[ck].scene_info()["run"]
+        with display.job(label, run["nsteps"], run["dt"]) if display else contextlib.nullcontext() as job:
+            run_script(files[ck].input, cwd=files[ck].folder, log=files[ck].log.name, progress=job)
         if verbose:
-            print(f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 else "") +
-                  f": LAMMPS done in {time.perf_counter() - t:.1f} s", flush=True)
+            say(f"{label}: LAMMPS done in {time.perf_counter() - t:.1f} s")
         return time.perf_counter() - t
 
     t0 = time.perf_counter()
-    with ThreadPoolExecutor(max_workers=jobs) as pool:          # each task waits on one lmp process
-        times = dict(zip(files, pool.map(one, files)))
+    try:
+        with ThreadPoolExecutor(max_workers=jobs) as pool:          # each task waits on one lmp process
+            times = dict(zip(files, pool.map(one, files)))
+    finally:
+        if display:
+            display.close()
     summaries: dict[str, list[dict]] = {c: [] for c in conds}
     results: dict[str, list] = {c: [] for c in conds}
     with ProcessPoolExecutor(max_workers=jobs) as pool:     # the analysis is Python: one process per job

@@ -115,12 +115,13 @@ def mach(g, temperature: float = 293.0) -> dict:
 
 def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | pathlib.Path = "cfd-B",
         jet_speed: float = DEFAULT_JET_SPEED, iterations: int | None = None, spacing: float = 1e-4,
-        nozzle: geometry.Nozzle | None = None, say=print, progress: bool = True, extensions: int = 2,
+        nozzle: geometry.Nozzle | None = None, say=print, progress=None, extensions: int = 2,
         require_converged: bool = True, initial_from: str | pathlib.Path | None = None) -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
     Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
     ``initial_from``: a finished ``cfd`` folder of the same nozzle on another mesh whose solution
-    is mapped onto this mesh as the start (the solve then needs fewer iterations)."""
+    is mapped onto this mesh as the start (the solve then needs fewer iterations). ``progress``:
+    the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import export, figures, foam, pipeline
 
     foam.project_dir()       # OpenFOAM present? (raises OpenFOAMMissing with the install line)

@@ -8,13 +8,13 @@ import math
 import pathlib
 import re
 import shutil
-import sys
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import foam
+from .. import progress as vf_progress
 from . import case as vf_case
 from .case import OPEN, CFDError, CaseSettings
 
@@ -262,7 +262,7 @@ def extend(case: pathlib.Path, more: int) -> int:
     return s.iterations
 
 
-def solve(case: pathlib.Path, nprocs: int, say=print, progress: bool = True, extensions: int = 2,
+def solve(case: pathlib.Path, nprocs: int, say=print, progress=None, extensions: int = 2,
           more: int = 300, initial_from: str | pathlib.Path | None = None) -> dict:
     """Run simpleFoam to the case's iteration count (from rest, or from ``initial_from``: see
     :func:`_prepare_fields`); while the monitors say it has not converged, run ``more`` iterations
@@ -278,7 +278,7 @@ def solve(case: pathlib.Path, nprocs: int, say=print, progress: bool = True, ext
     return info
 
 
-def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = True,
+def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress=None,
                 initial_from: str | pathlib.Path | None = None) -> dict:
     s = settings_of(case)
     if _done(case, "solve"):
@@ -289,6 +289,8 @@ def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = Tru
     elif nprocs > 1 and not (case / "processor0").is_dir():
         raise CFDError(f"{case}: cannot resume on {nprocs} ranks from a serial run; delete the case or use --np 1")
     say(f"solve: simpleFoam (realizableKE) on {nprocs} rank(s), iterations {start}..{s.iterations}")
+    shown = vf_progress.output(progress)            # where the progress line goes, None: nowhere
+    on_tty = shown is not None and shown.isatty()
     state = {"it": start, "res": {}, "speed": math.nan, "t0": time.perf_counter(), "it0": start, "shown": 0.0}
 
     def on_line(line: str) -> None:
@@ -302,7 +304,7 @@ def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = Tru
             return
         if "volAverage(tipZone) of mag(U)" in line:
             state["speed"] = float(line.split("=")[-1])
-        elif line.startswith("ExecutionTime") and progress:
+        elif line.startswith("ExecutionTime") and shown is not None:
             now = time.perf_counter()
             if now - state["shown"] >= 5.0 or state["it"] == s.iterations:
                 done = state["it"] - state["it0"]
@@ -311,10 +313,7 @@ def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = Tru
                 res = " ".join(f"{k} {float(v):.1e}" for k, v in state["res"].items() if k in ("Ux", "p", "k"))
                 msg = (f"  it {state['it']:5d}/{s.iterations}  residuals {res}  tip speed {state['speed']:6.1f} m/s  "
                        f"{rate:.2f} s/it  left {left / 60:4.1f} min")
-                if sys.stdout.isatty():
-                    print("\r" + msg, end="", flush=True)
-                else:
-                    print(msg, flush=True)
+                print("\r" + msg if on_tty else msg, end="" if on_tty else "\n", file=shown, flush=True)
                 state["shown"] = now
             state["res"] = {}
 
@@ -325,8 +324,8 @@ def _solve_once(case: pathlib.Path, nprocs: int, say=print, progress: bool = Tru
         except CFDError as e:
             raise CFDError(f"simpleFoam failed in {case} at iteration {state['it']}: {e}") from None
         finally:
-            if progress and sys.stdout.isatty():
-                print()
+            if on_tty:
+                print(file=shown)
         check_log(log, s.iterations)
     mon = Monitors.read(case)
     if not len(mon.iteration) or mon.iteration[-1] < s.iterations:
