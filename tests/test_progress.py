@@ -164,3 +164,35 @@ def test_cli_quiet_flag(tmp_path, monkeypatch):
     assert cli.main(["run-scene", str(toml), "--out", str(tmp_path / "a"), "--quiet"]) == 0
     assert cli.main(["run-scene", str(toml), "--out", str(tmp_path / "b")]) == 0
     assert seen == [False, None]
+
+
+def test_cfd_solver_line_follows_the_same_rule(tmp_path, monkeypatch, capsys):
+    """The solver's own line (every 5 s, and at the last iteration): none off a terminal by
+    default (before: one line per 5 s on any stdout), on a given stream when asked."""
+    from vortexfiber import geometry
+    from vortexfiber.cfd import CFDError, case as vf_case, foam, pipeline
+
+    c = vf_case.write_case(geometry.condition("B"), tmp_path / "c",
+                           vf_case.CaseSettings(mesh="coarse", nprocs=1, iterations=20, average_last=10), "B")
+    solver_output = "".join(f"Time = {it}\nsmoothSolver:  Solving for Ux, Initial residual = {it}e-3, Final residual = 1e-5\n"
+                  f"GAMG:  Solving for p, Initial residual = 0.5, Final residual = 0.01\n"
+                  f"volAverage(tipZone) of mag(U) = 150.{it}\nExecutionTime = {it} s  ClockTime = {it} s\n"
+                  for it in (1, 2, 20))   # shown: the first, then after 5 s or at the last iteration
+
+    def fake_run(case, app, nprocs=1, log=None, on_line=None):
+        for line in solver_output.splitlines():
+            on_line(line)
+        raise CFDError("stopped here")                 # the test ends before the monitors are read
+
+    monkeypatch.setattr(pipeline, "_prepare_fields", lambda *a, **k: None)
+    monkeypatch.setattr(foam, "run", fake_run)
+    for shown in (None, False):
+        with pytest.raises(CFDError, match="stopped here"):
+            pipeline.solve(c, 1, say=lambda *a: None, progress=shown, extensions=0)
+        assert capsys.readouterr().out == ""
+    buf = io.StringIO()
+    with pytest.raises(CFDError):
+        pipeline.solve(c, 1, say=lambda *a: None, progress=buf, extensions=0)
+    lines = buf.getvalue().splitlines()
+    assert len(lines) == 2 and "it     1/20" in lines[0] and "it    20/20" in lines[1]
+    assert "residuals Ux 2.0e-02 p 5.0e-01" in lines[1] and "tip speed  150.2 m/s" in lines[1] and "left" in lines[1]
