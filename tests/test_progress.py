@@ -174,10 +174,11 @@ def test_cfd_solver_line_follows_the_same_rule(tmp_path, monkeypatch, capsys):
 
     c = vf_case.write_case(geometry.condition("B"), tmp_path / "c",
                            vf_case.CaseSettings(mesh="coarse", nprocs=1, iterations=20, average_last=10), "B")
-    solver_output = "".join(f"Time = {it}\nsmoothSolver:  Solving for Ux, Initial residual = {it}e-3, Final residual = 1e-5\n"
-                  f"GAMG:  Solving for p, Initial residual = 0.5, Final residual = 0.01\n"
-                  f"volAverage(tipZone) of mag(U) = 150.{it}\nExecutionTime = {it} s  ClockTime = {it} s\n"
-                  for it in (1, 2, 20))   # shown: the first, then after 5 s or at the last iteration
+    solver_output = "".join(
+        f"Time = {it}\nsmoothSolver:  Solving for Ux, Initial residual = {it}e-3, Final residual = 1e-5\n"
+        f"GAMG:  Solving for p, Initial residual = 0.5, Final residual = 0.01\n"
+        f"volAverage(tipZone) of mag(U) = 150.{it}\nExecutionTime = {it} s  ClockTime = {it} s\n"
+        for it in (1, 2, 20))   # shown: the first, then after 5 s or at the last iteration
 
     def fake_run(case, app, nprocs=1, log=None, on_line=None):
         for line in solver_output.splitlines():

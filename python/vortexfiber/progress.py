@@ -133,7 +133,7 @@ class SweepProgress:
     def __init__(self, runs: int, jobs: int, stream: TextIO) -> None:
         self.stream = stream
         self.done = _bar(stream, runs, "runs done", position=0, unit="runs")
-        self.lines = [_bar(stream, 1, "(waiting)", position=k + 1) for k in range(jobs)]
+        self.lines = [_bar(stream, 1, "(waiting)", position=k + 1) for k in range(min(jobs, runs))]
         self._free: queue.Queue[tqdm] = queue.Queue()
         for b in self.lines:
             self._free.put(b)

@@ -583,7 +583,7 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
     from . import progress as vf_progress, run as vf_run
 
     info = files.scene_info()
-    display = vf_progress.for_run(False if screen else progress, nsteps or info["run"]["nsteps"],
+    display = vf_progress.for_run(False if screen else progress, info["run"]["nsteps"] if nsteps is None else nsteps,
                                   info["run"]["dt"], f"condition {info['condition']}")
     lmp = vf_run.lammps(screen=screen, log=str(files.log), extra_args=("-nonbuf",) if display else ())
     try:

@@ -204,8 +204,9 @@ class SceneFiles:
 
         info = self.info()
         var = {} if nsteps is None else {"nsteps": int(nsteps)}
-        display = vf_progress.for_run(False if screen else progress, nsteps or info["run"]["nsteps"],
-                                      info["run"]["dt"], info["name"])
+        display = vf_progress.for_run(False if screen else progress,
+                                      info["run"]["nsteps"] if nsteps is None else nsteps, info["run"]["dt"],
+                                      info["name"])
         values: dict[str, float] = {}
         if nprocs == 1:
             cwd = os.getcwd()

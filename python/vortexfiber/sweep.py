@@ -250,8 +250,8 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     def one(ck: tuple[str, int]) -> float:
         t = time.perf_counter()
         label = f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 else "")
-        run = files[ck].scene_info()["run"]
-        with display.job(label, run["nsteps"], run["dt"]) if display else contextlib.nullcontext() as job:
+        plan = files[ck].scene_info()["run"]
+        with display.job(label, plan["nsteps"], plan["dt"]) if display else contextlib.nullcontext() as job:
             run_script(files[ck].input, cwd=files[ck].folder, log=files[ck].log.name, progress=job)
         if verbose:
             say(f"{label}: LAMMPS done in {time.perf_counter() - t:.1f} s")
