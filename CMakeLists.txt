@@ -36,6 +36,13 @@ if(VF_SANITIZE)
   target_link_options(vortexfiber_core PUBLIC ${VF_SANITIZE_FLAGS})
 endif()
 
+# the registries of drag laws, torque laws and wall models as a library without LAMMPS symbols,
+# read by vortexfiber.styles() with ctypes (the plug-in itself cannot be opened outside LAMMPS);
+# not named *plugin.so, so LAMMPS does not try to load it
+add_library(vortexfiber_styles MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/core/styles.cpp)
+target_link_libraries(vortexfiber_styles PRIVATE vortexfiber_core)
+set_target_properties(vortexfiber_styles PROPERTIES PREFIX "" SUFFIX ".so")
+
 if(VF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/core)
@@ -69,7 +76,7 @@ target_link_libraries(vortexfiberplugin PRIVATE vortexfiber_core)
 set_target_properties(vortexfiberplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 if(DEFINED SKBUILD_PROJECT_NAME)
-  install(TARGETS vortexfiberplugin LIBRARY DESTINATION vortexfiber/lib)
+  install(TARGETS vortexfiberplugin vortexfiber_styles LIBRARY DESTINATION vortexfiber/lib)
 else()
-  install(TARGETS vortexfiberplugin LIBRARY DESTINATION lib)
+  install(TARGETS vortexfiberplugin vortexfiber_styles LIBRARY DESTINATION lib)
 endif()

@@ -16,7 +16,7 @@ import subprocess
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-CORE_TESTS = ("test_beadrod", "test_fluid_drag", "test_impact", "test_stability", "test_field_dispersion",
+CORE_TESTS = ("test_beadrod", "test_fluid_drag", "test_registries", "test_impact", "test_stability", "test_field_dispersion",
               "test_trimesh")
 
 

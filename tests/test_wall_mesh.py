@@ -270,7 +270,7 @@ def test_error_bead_behind_wall(tmp_path):
 @pytest.mark.parametrize("args,match", [
     ("colour red", "Unknown fix wall/mesh keyword colour"),
     ("units inch", "units must be m, mm or um, got inch"),
-    ("model soft", "model must be impulse or hertz, got soft"),
+    ("model soft", "unknown wall model 'soft': the known wall models are impulse, hertz"),
     ("bead 8e9 0 -1 1540", "bead yield strength must be > 0, got -1"),
     ("wall 320e9 0.7", "wall Poisson's ratio must be in"),
     ("friction -0.1", "friction must be >= 0, got -0.1"),

@@ -59,66 +59,135 @@ double cotton_cd(double Re)
   return Re < 0.8 ? 10.35 * std::pow(Re, -0.825) : 10.8 * std::pow(Re, -0.876);
 }
 
-void law_range(DragLaw law, double &lo, double &hi)
+// ---------------------------------------------------------------------------- fiber laws
+// A fiber law is a class with the gains of F = k_n V_n + k_t V_t (and the stiffness, and the
+// equivalent coefficients cd = C_Dn, C_Dt when asked) and the traits the fix needs; fiber_force
+// below does the rest. `linear`: the gains do not depend on |V| and are evaluated at V = 0 too
+// (a stiffness at rest); otherwise no force and no stiffness at V = 0 (C_D V -> 0).
+namespace {
+
+struct FiberState {
+  double rho, mu, D, l, Lf, V, Re;
+  const double *vrel, *t;
+};
+
+// slender-body resistive force theory per unit length, with the end constants cn, ct
+// (0 for leading order); Lf = 2 l_s
+inline void slender_gains(const FiberState &s, double cn, double ct, double &kn, double &kt,
+                          double *cd, double *stiff)
 {
-  switch (law) {
-    case DragLaw::PAPER: lo = 1e-3; hi = 1e3; break;     // where eq. 28-29 are checked
-    case DragLaw::STOKES:
-    case DragLaw::STOKES_RFT: lo = 0.0; hi = 1.0; break;  // slender-body theory, Re_p << 1
-    case DragLaw::COTTON: lo = 0.07; hi = 3.0; break;     // the fits' data
-    default: lo = 0.0; hi = 2e5; break;                   // sphere: below the drag crisis
+  const double lg = std::log(s.Lf / s.D);
+  kn = 4.0 * PI * s.mu * s.l / (lg + cn);
+  kt = 2.0 * PI * s.mu * s.l / (lg + ct);
+  if (stiff) *stiff = std::max(kn, kt);    // linear in V: the Jacobian is kn, kt itself
+  if (cd && s.V != 0.0 && s.rho > 0.0) {
+    cd[0] = kn / (0.5 * s.rho * s.D * s.l * s.V);
+    cd[1] = kt / (0.5 * s.rho * s.D * s.l * s.V);
   }
 }
 
-double fiber_drag(DragLaw law, double rho, double mu, double D, double l, double Lf,
-                  const double vrel[3], const double t[3], double F[3], double *cd, double *stiff)
+// F = 1/2 rho C D l |V| V_{n,t} (seed eq. 26-27); stiffness (1 + slope) max(kn, kt)
+inline void drag_gains(const FiberState &s, double cdn, double cdt, double slope, double &kn,
+                       double &kt, double *cd, double *stiff)
+{
+  if (cd) { cd[0] = cdn; cd[1] = cdt; }
+  kn = 0.5 * s.rho * cdn * s.D * s.l * s.V;
+  kt = 0.5 * s.rho * cdt * s.D * s.l * s.V;
+  if (stiff) *stiff = (1.0 + slope) * std::max(kn, kt);
+}
+
+struct PaperDrag {
+  static constexpr double re_lo = 1e-3, re_hi = 1e3;    // where eq. 28-29 are checked
+  static constexpr bool linear = false, slender = false;
+  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  {
+    // 1 + slope: the measured bound of the Jacobian with its angular terms
+    double cdn, cdt;
+    paper_coefficients(std::max(s.Re, 1e-300), std::min(1.0, std::fabs(dot3(s.vrel, s.t)) / s.V),
+                       cdn, cdt);
+    drag_gains(s, cdn, cdt, PAPER_STIFFNESS_FACTOR - 1.0, kn, kt, cd, stiff);
+  }
+};
+
+struct StokesDrag {
+  static constexpr double re_lo = 0.0, re_hi = 1.0;    // slender-body theory, Re_p << 1
+  static constexpr bool linear = true, slender = true;
+  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  {
+    slender_gains(s, 0.0, 0.0, kn, kt, cd, stiff);
+  }
+};
+
+struct StokesRftDrag : StokesDrag {
+  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  {
+    slender_gains(s, 0.5, -0.5, kn, kt, cd, stiff);
+  }
+};
+
+struct CottonDrag {
+  static constexpr double re_lo = 0.07, re_hi = 3.0;    // the fits' data
+  static constexpr bool linear = false, slender = false;
+  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  {
+    // C_Dt = C_Dn / 2, no angular dependence; slope = d ln(C_D V) / d ln V exactly
+    const double Rs = std::max(s.Re, 1e-300);
+    const double cdn = cotton_cd(Rs);
+    drag_gains(s, cdn, 0.5 * cdn, 1.0 - (Rs < 0.8 ? 0.825 : 0.876), kn, kt, cd, stiff);
+  }
+};
+
+template <class Law>
+double fiber_force(double rho, double mu, double D, double l, double Lf, const double vrel[3],
+                   const double t[3], double F[3], double *cd, double *stiff)
 {
   const double V = len3(vrel);
   const double Re = bead_reynolds(rho, mu, D, vrel);
   F[0] = F[1] = F[2] = 0.0;
   if (cd) cd[0] = cd[1] = 0.0;
   if (stiff) *stiff = 0.0;
-  if (law == DragLaw::SPHERE) return sphere_drag(rho, mu, D, vrel, F, stiff);
-  const bool stokes = law == DragLaw::STOKES || law == DragLaw::STOKES_RFT;
-  if (V == 0.0 && !stokes) return 0.0;    // C_D V -> 0 as V -> 0: no force, no stiffness
+  if (V == 0.0 && !Law::linear) return 0.0;    // C_D V -> 0 as V -> 0: no force, no stiffness
   double vt[3], vn[3];
   scale3(dot3(vrel, t), t, vt);    // V_t = (V.s) s
   sub3(vrel, vt, vn);              // V_n = V - V_t
-
-  double kn, kt;    // F = kn V_n + kt V_t
-  if (stokes) {
-    // slender-body resistive force theory per unit length; Lf = 2 l_s
-    const double lg = std::log(Lf / D);
-    const double cn = law == DragLaw::STOKES ? 0.0 : 0.5, ct = law == DragLaw::STOKES ? 0.0 : -0.5;
-    kn = 4.0 * PI * mu * l / (lg + cn);
-    kt = 2.0 * PI * mu * l / (lg + ct);
-    if (stiff) *stiff = std::max(kn, kt);    // linear in V: the Jacobian is kn, kt itself
-  } else {
-    const double Rs = std::max(Re, 1e-300);
-    // stiffness = (1 + slope) max(kn, kt); cotton: slope = d ln(C_D V) / d ln V exactly;
-    // paper: 1 + slope is the measured bound of the Jacobian with its angular terms
-    double cdn, cdt, slope;
-    if (law == DragLaw::PAPER) {
-      paper_coefficients(Rs, std::min(1.0, std::fabs(dot3(vrel, t)) / V), cdn, cdt);
-      slope = PAPER_STIFFNESS_FACTOR - 1.0;
-    } else {    // COTTON: C_Dt = C_Dn / 2, no angular dependence
-      cdn = cotton_cd(Rs);
-      cdt = 0.5 * cdn;
-      slope = 1.0 - (Rs < 0.8 ? 0.825 : 0.876);
-    }
-    if (cd) { cd[0] = cdn; cd[1] = cdt; }
-    // seed eq. 26-27: F = 1/2 rho C D l |V| V_{n,t}
-    kn = 0.5 * rho * cdn * D * l * V;
-    kt = 0.5 * rho * cdt * D * l * V;
-    if (stiff) *stiff = (1.0 + slope) * std::max(kn, kt);
-  }
+  double kn, kt;                   // F = kn V_n + kt V_t
+  Law::gains(FiberState{rho, mu, D, l, Lf, V, Re, vrel, t}, kn, kt, cd, stiff);
   if (V == 0.0) return 0.0;
-  if (cd && (law == DragLaw::STOKES || law == DragLaw::STOKES_RFT) && rho > 0.0) {
-    cd[0] = kn / (0.5 * rho * D * l * V);
-    cd[1] = kt / (0.5 * rho * D * l * V);
-  }
   for (int d = 0; d < 3; d++) F[d] = kn * vn[d] + kt * vt[d];
   return Re;
+}
+
+template <class Law> DragLaw fiber_law(const char *name, const char *description)
+{
+  return {name, description, Law::re_lo, Law::re_hi, true, Law::slender, &fiber_force<Law>};
+}
+
+// the sphere law as a drag law: no axis, no carried length
+double sphere_force(double rho, double mu, double D, double, double, const double vrel[3],
+                    const double *, double F[3], double *cd, double *stiff)
+{
+  if (cd) cd[0] = cd[1] = 0.0;
+  if (stiff) *stiff = 0.0;
+  return sphere_drag(rho, mu, D, vrel, F, stiff);
+}
+
+}    // namespace
+
+const Registry<DragLaw> &drag_laws()
+{
+  static const Registry<DragLaw> table(
+      "drag law",
+      {fiber_law<PaperDrag>("paper", "the seed's eq. 26-29 (labels of eq. 28-29 swapped), for "
+                                     "Re_p ~ 20"),
+       fiber_law<StokesDrag>("stokes", "slender-body theory, leading order: 4 pi mu l / "
+                                       "ln(L_f/D) normal, half of it axial"),
+       fiber_law<StokesRftDrag>("stokes/rft",
+                                "resistive force theory with the end corrections +-1/2"),
+       fiber_law<CottonDrag>("cotton", "measured drag of single cotton fibers, C_Dt = C_Dn / 2"),
+       // below the drag crisis
+       {"sphere", "Schiller-Naumann drag of a sphere of diameter D (isotropic)", 0.0, 2e5, false,
+        false, &sphere_force}});
+  return table;
 }
 
 double sphere_drag(double rho, double mu, double D, const double vrel[3], double F[3],
@@ -141,15 +210,48 @@ double sphere_drag(double rho, double mu, double D, const double vrel[3], double
   return Re;
 }
 
-double torque_stiffness(TorqueLaw law, double mu, double D, double Re_p)
+// ---------------------------------------------------------------------------- torque laws
+namespace {
+
+struct NoTorque {
+  static constexpr bool acts = false;
+  static double stiffness(double, double, double) { return 0.0; }
+};
+
+struct StokesTorque {
+  static constexpr bool acts = true;
+  static double stiffness(double mu, double D, double) { return PI * mu * D * D * D; }
+};
+
+struct LukerchenkoTorque {
+  static constexpr bool acts = true;
+  static double stiffness(double mu, double D, double Re_p)
+  {
+    double k = PI * mu * D * D * D;
+    k *= 1.0 + 0.0044 * std::sqrt(std::max(0.0, Re_p));
+    return k;
+  }
+};
+
+template <class Law> TorqueLaw torque_law(const char *name, const char *description)
 {
-  if (law == TorqueLaw::NONE) return 0.0;
-  double k = PI * mu * D * D * D;
-  if (law == TorqueLaw::LUKERCHENKO) k *= 1.0 + 0.0044 * std::sqrt(std::max(0.0, Re_p));
-  return k;
+  return {name, description, Law::acts, &Law::stiffness};
 }
 
-void rotational_torque(TorqueLaw law, double rho, double mu, double D, double Re_p,
+}    // namespace
+
+const Registry<TorqueLaw> &torque_laws()
+{
+  static const Registry<TorqueLaw> table(
+      "torque law",
+      {torque_law<NoTorque>("no", "no rotational drag torque"),
+       torque_law<StokesTorque>("stokes", "Stokes rotlet M = pi mu D^3 W (seed eq. 30, Re -> 0)"),
+       torque_law<LukerchenkoTorque>("lukerchenko", "the seed's eq. 30 with the finite-Re factor "
+                                                    "1 + 0.0044 Re_p^(1/2)")});
+  return table;
+}
+
+void rotational_torque(const TorqueLaw &law, double rho, double mu, double D, double Re_p,
                        const double W[3], double M[3])
 {
   // rho/64 C_w D^5 |W| W with C_w = 64 pi / Re_w, Re_w = rho D^2 |W| / mu: pi mu D^3 W (eq. 30)

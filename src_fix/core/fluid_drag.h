@@ -4,10 +4,34 @@
 #ifndef VF_FLUID_DRAG_H
 #define VF_FLUID_DRAG_H
 
+#include "registry.h"
+
 namespace vf {
 
-enum class DragLaw { PAPER, STOKES, STOKES_RFT, COTTON, SPHERE };
-enum class TorqueLaw { NONE, STOKES, LUKERCHENKO };
+// A drag law, looked up by name in drag_laws() once (when the fix is defined) and called per
+// bead through `force`. Adding a law: docs/extending.md.
+struct DragLaw {
+  const char *name;
+  const char *description;    // one line, for the docs and vortexfiber.styles()
+  double re_lo, re_hi;        // stated range lo <= Re_p <= hi (docs/fix_cfd_drag.md, "Validity")
+  bool fiber;                 // uses the bead's axis and carried length (false: isotropic sphere)
+  bool slender;               // uses ln(L_f / D): needs L_f > 2 D
+  // the load of fiber_drag below (t, l, Lf unused by a law with fiber = false)
+  double (*force)(double rho, double mu, double D, double l, double Lf, const double vrel[3],
+                  const double t[3], double F[3], double *cd, double *stiff);
+};
+// paper, stokes, stokes/rft, cotton, sphere
+const Registry<DragLaw> &drag_laws();
+
+// A rotational drag torque law: M = k W with k = stiffness(mu, D, Re_p) (N m s).
+struct TorqueLaw {
+  const char *name;
+  const char *description;
+  bool acts;    // false for `no`: the fix adds no torque
+  double (*stiffness)(double mu, double D, double Re_p);
+};
+// no, stokes, lukerchenko
+const Registry<TorqueLaw> &torque_laws();
 
 // Bead Reynolds number Re_p = rho D |V_rel| / mu (seed eq. 23, with V_rel of eq. 25)
 double bead_reynolds(double rho, double mu, double D, const double vrel[3]);
@@ -22,10 +46,6 @@ void paper_coefficients(double Re, double c, double &cdn, double &cdt);
 // Measured cotton-fiber correlation C_D(Re) (normal drag; tangential = half of it)
 double cotton_cd(double Re);
 
-// Range of Re_p over which each law is stated to hold (docs/fix_cfd_drag.md, "Validity"):
-// lo <= Re_p <= hi. Outside it the law is extrapolated.
-void law_range(DragLaw law, double &lo, double &hi);
-
 // Drag force on the fiber length l carried by a bead with unit tangent t (eq. 26-27).
 // Lf is the fiber length for the slender-body logarithm (stokes laws only).
 // Writes the force into F and the coefficients used into cd[2] (C_Dn, C_Dt; per definition
@@ -33,9 +53,12 @@ void law_range(DragLaw law, double &lo, double &hi);
 // stiff (when not null): the drag stiffness, an upper bound of the spectral radius of the
 // Jacobian -dF/dv of the force with respect to the bead velocity (N s/m); the drag relaxes a
 // velocity perturbation of a bead of mass m with the time constant m / stiff.
-double fiber_drag(DragLaw law, double rho, double mu, double D, double l, double Lf,
-                  const double vrel[3], const double t[3], double F[3], double *cd = nullptr,
-                  double *stiff = nullptr);
+inline double fiber_drag(const DragLaw &law, double rho, double mu, double D, double l,
+                         double Lf, const double vrel[3], const double t[3], double F[3],
+                         double *cd = nullptr, double *stiff = nullptr)
+{
+  return law.force(rho, mu, D, l, Lf, vrel, t, F, cd, stiff);
+}
 
 // Isotropic drag of a sphere of diameter D (Schiller-Naumann, C_D = 24/Re (1 + 0.15 Re^0.687)
 // for Re < 1000, 0.44 above). Returns Re_p; stiff as for fiber_drag.
@@ -48,12 +71,15 @@ double sphere_drag(double rho, double mu, double D, const double vrel[3], double
 constexpr double PAPER_STIFFNESS_FACTOR = 2.5;
 
 // Rotational drag stiffness -dM/domega (N m s) of the torque law (linear in W).
-double torque_stiffness(TorqueLaw law, double mu, double D, double Re_p);
+inline double torque_stiffness(const TorqueLaw &law, double mu, double D, double Re_p)
+{
+  return law.stiffness(mu, D, Re_p);
+}
 
 // Rotational drag torque (seed eq. 30, Lukerchenko): M = rho/64 C_w D^5 |W| W with
 // W = Omega_f - omega_p. STOKES: C_w = 64 pi / Re_w (M = pi mu D^3 W); LUKERCHENKO: the seed's
 // finite-Re factor (1 + 0.0044 Re_p^(1/2)) on top of it.
-void rotational_torque(TorqueLaw law, double rho, double mu, double D, double Re_p,
+void rotational_torque(const TorqueLaw &law, double rho, double mu, double D, double Re_p,
                        const double W[3], double M[3]);
 
 }    // namespace vf

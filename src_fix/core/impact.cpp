@@ -6,6 +6,17 @@
 
 namespace vf {
 
+const Registry<WallModel> &wall_models()
+{
+  static const Registry<WallModel> table(
+      "wall model",
+      {{"impulse", "hard impact: restitution (Thornton) and Coulomb friction as one impulse",
+        WallContact::IMPULSE},
+       {"hertz", "soft Hertz spring-dashpot with the same restitution and Coulomb friction",
+        WallContact::HERTZ}});
+  return table;
+}
+
 double equivalent_modulus(const ImpactMaterial &m)
 {
   return 1.0 / ((1.0 - m.nu_wall * m.nu_wall) / m.E_wall + (1.0 - m.nu_bead * m.nu_bead) / m.E_bead);

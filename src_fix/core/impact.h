@@ -4,9 +4,24 @@
 #ifndef VF_IMPACT_H
 #define VF_IMPACT_H
 
+#include "registry.h"
+
 #include <vector>
 
 namespace vf {
+
+// Wall contact models of fix wall/mesh (keyword model). The two are integrated differently
+// (an instantaneous impulse after the step; a force within it, with contact state per bead),
+// so an entry names which of the fix's two code paths it takes: a model of a new kind needs
+// that path in the fix besides its line here (docs/extending.md).
+enum class WallContact { IMPULSE, HERTZ };
+struct WallModel {
+  const char *name;
+  const char *description;
+  WallContact contact;
+};
+// impulse, hertz
+const Registry<WallModel> &wall_models();
 
 struct ImpactMaterial {
   double E_wall = 320e9, nu_wall = 0.22;                      // seed Table 1, nozzle

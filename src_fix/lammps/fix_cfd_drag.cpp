@@ -28,22 +28,13 @@ using namespace FixConst;
 
 namespace {
 enum { OUT_ERROR, OUT_STILL, OUT_FREE };
-const char *law_name(vf::DragLaw l)
-{
-  switch (l) {
-    case vf::DragLaw::PAPER: return "paper";
-    case vf::DragLaw::STOKES: return "stokes";
-    case vf::DragLaw::STOKES_RFT: return "stokes/rft";
-    case vf::DragLaw::COTTON: return "cotton";
-    default: return "sphere";
-  }
-}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), law(vf::DragLaw::PAPER), torque_law(vf::TorqueLaw::NONE), law_set(0),
+    Fix(lmp, narg, arg), law(&vf::drag_laws().get("paper")),
+    torque_law(&vf::torque_laws().get("no")), law_set(0),
     rho_user(-1.0), mu_user(-1.0), length_user(-1.0), outside(OUT_ERROR), lone_logged(0),
     total_reduced(0), warned_hi(0), warned_lo(0), state(nullptr), ncol(NCOL), drw_on(0),
     eddy(nullptr), warned_drw(0)
@@ -58,20 +49,12 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cfd/drag " + key, error);
     const std::string val = arg[iarg + 1];
     if (key == "drag") {
-      if (val == "paper") law = vf::DragLaw::PAPER;
-      else if (val == "stokes") law = vf::DragLaw::STOKES;
-      else if (val == "stokes/rft") law = vf::DragLaw::STOKES_RFT;
-      else if (val == "cotton") law = vf::DragLaw::COTTON;
-      else if (val == "sphere") law = vf::DragLaw::SPHERE;
-      else
-        error->all(FLERR, "Fix cfd/drag drag law must be paper, stokes, stokes/rft, cotton or "
-                          "sphere, got {}", val);
+      law = vf::drag_laws().find(val);
+      if (!law) error->all(FLERR, "Fix cfd/drag: {}", vf::drag_laws().unknown(val));
       law_set = 1;
     } else if (key == "torque") {
-      if (val == "no") torque_law = vf::TorqueLaw::NONE;
-      else if (val == "stokes") torque_law = vf::TorqueLaw::STOKES;
-      else if (val == "lukerchenko") torque_law = vf::TorqueLaw::LUKERCHENKO;
-      else error->all(FLERR, "Fix cfd/drag torque must be no, stokes or lukerchenko, got {}", val);
+      torque_law = vf::torque_laws().find(val);
+      if (!torque_law) error->all(FLERR, "Fix cfd/drag: {}", vf::torque_laws().unknown(val));
     } else if (key == "rho") {
       rho_user = utils::numeric(FLERR, val, false, lmp);
       if (rho_user <= 0.0) error->all(FLERR, "Fix cfd/drag rho must be > 0, got {}", val);
@@ -230,18 +213,16 @@ void FixCfdDrag::init()
     for (auto *f : modify->get_fix_list())
       if (f != this && offers_fiber(f)) fibers.push_back({f, nullptr, nullptr});
   }
-  if (!law_set) law = fibers.empty() ? vf::DragLaw::SPHERE : vf::DragLaw::PAPER;
-  if (fibers.empty() && law != vf::DragLaw::SPHERE)
+  if (!law_set) law = &vf::drag_laws().get(fibers.empty() ? "sphere" : "paper");
+  if (fibers.empty() && law->fiber)
     error->all(FLERR, "Fix cfd/drag drag law {} needs a fiber (a fix beadrod, or keyword "
                       "fiber naming one) for the bead axes and lengths; without one use drag "
-                      "sphere", law_name(law));
+                      "sphere", law->name);
   std::string names;
   for (const auto &fb : fibers) names += (names.empty() ? "" : ", ") + std::string(fb.fix->id);
   if (comm->me == 0)
-    utils::logmesg(lmp, "fix cfd/drag: drag law {}, torque {}, fiber fix {}\n", law_name(law),
-                   torque_law == vf::TorqueLaw::NONE ? "no"
-                       : torque_law == vf::TorqueLaw::STOKES ? "stokes" : "lukerchenko",
-                   names.empty() ? "none (beads are spheres)" : names);
+    utils::logmesg(lmp, "fix cfd/drag: drag law {}, torque {}, fiber fix {}\n", law->name,
+                   torque_law->name, names.empty() ? "none (beads are spheres)" : names);
 }
 
 // the per-atom arrays of the fiber fixes, as they are now (they move when atoms are added)
@@ -279,7 +260,7 @@ void FixCfdDrag::measure_fibers()
     if (fb && fb->length[i] <= 0.0) lone++;
   }
   MPI_Allreduce(&lone, &lone_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (lone_all != lone_logged && comm->me == 0 && law != vf::DragLaw::SPHERE)
+  if (lone_all != lone_logged && comm->me == 0 && law->fiber)
     utils::logmesg(lmp, "fix cfd/drag: {} beads of the fiber groups carry no rod (not bonded "
                         "into a fiber): they get the sphere drag\n", lone_all);
   lone_logged = lone_all;
@@ -333,13 +314,11 @@ void FixCfdDrag::warn_range()
     for (int k = 0; k < 3; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
     MPI_Bcast(info, 3, MPI_DOUBLE, all[side].rank, world);
     if (comm->me == 0) {
-      const auto used = (vf::DragLaw) (int) info[2];
-      double lo, hi;
-      vf::law_range(used, lo, hi);
+      const vf::DragLaw &used = vf::drag_laws().entries()[(size_t) info[2]];
       error->warning(FLERR, "Fix cfd/drag: bead {} has Re_p = {:.6g} at step {}, {} the range "
                             "{:g} <= Re_p <= {:g} of drag law {}: the law is extrapolated "
                             "(warned once)", (tagint) info[1], info[0], update->ntimestep,
-                     side == 0 ? "above" : "below", lo, hi, law_name(used));
+                     side == 0 ? "above" : "below", used.re_lo, used.re_hi, used.name);
     }
     if (side == 0) warned_hi = 1;
     else warned_lo = 1;
@@ -362,6 +341,7 @@ void FixCfdDrag::fluid_loads(bool advance)
   range_hi[0] = range_lo[0] = 0.0;
 
   double drw_short[4] = {0.0, 0.0, 0.0, 0.0};    // an eddy shorter than dt: tag, T_L, time, k
+  const vf::DragLaw *sphere = &vf::drag_laws().get("sphere");    // beads without a rod
 
   for (int i = 0; i < nlocal; i++) {
     double *row = state[i];
@@ -424,8 +404,8 @@ void FixCfdDrag::fluid_loads(bool advance)
     vf::sub3(s.u, v[i], vrel);    // seed eq. 25: V_rel = V_i - V_p,i
     if (drw_on) vf::add3(vrel, up, vrel);    // with the eddy's fluctuation
     double Re, stiff = 0.0;
-    vf::DragLaw used = vf::DragLaw::SPHERE;
-    const Fiber *fb = law != vf::DragLaw::SPHERE ? fiber_of(i) : nullptr;
+    const vf::DragLaw *used = sphere;
+    const Fiber *fb = law->fiber ? fiber_of(i) : nullptr;
     if (fb && fb->length[i] > 0.0) {    // a bead with no rod is a sphere
       used = law;
       const double *t = fb->axis[i], l = fb->length[i];
@@ -439,11 +419,11 @@ void FixCfdDrag::fluid_loads(bool advance)
                             "molecule ID during the run; give keyword length", atom->tag[i], m);
       }
       // the slender-body logarithm ln(L_f / D) -/+ 1/2 must stay positive
-      if ((law == vf::DragLaw::STOKES || law == vf::DragLaw::STOKES_RFT) && Lf <= 2.0 * D)
+      if (law->slender && Lf <= 2.0 * D)
         error->one(FLERR, "Fix cfd/drag drag {} needs a fiber length L_f > 2 D: bead {} has "
-                          "L_f = {} m, D = {} m (check keyword length)", law_name(law),
+                          "L_f = {} m, D = {} m (check keyword length)", law->name,
                    atom->tag[i], Lf, D);
-      Re = vf::fiber_drag(law, rho, mu, D, l, Lf, vrel, t, F, nullptr, &stiff);
+      Re = law->force(rho, mu, D, l, Lf, vrel, t, F, nullptr, &stiff);
     } else {
       Re = vf::sphere_drag(rho, mu, D, vrel, F, &stiff);
     }
@@ -452,7 +432,7 @@ void FixCfdDrag::fluid_loads(bool advance)
     // v <- v + (dt/tau) (u - v): it overshoots the gas velocity for dt > tau and grows without
     // bound for dt > 2 tau. Refuse dt > tau (docs/fix_cfd_drag.md, "Time step").
     const double tau_t = stiff > 0.0 ? rmass[i] / stiff : INFINITY;
-    const double krot = vf::torque_stiffness(torque_law, mu, D, Re);
+    const double krot = torque_law->stiffness(mu, D, Re);
     const double tau_r = krot > 0.0 ? 0.4 * rmass[i] * radius[i] * radius[i] / krot : INFINITY;
     const double tau = std::min(tau_t, tau_r);
     if (dt > tau)
@@ -481,21 +461,21 @@ void FixCfdDrag::fluid_loads(bool advance)
       }
     }
 
-    double lo, hi;
-    vf::law_range(used, lo, hi);
-    if (Re > hi && Re > range_hi[0]) {
-      range_hi[0] = Re; range_hi[1] = (double) atom->tag[i]; range_hi[2] = (double) (int) used;
+    if (Re > used->re_hi && Re > range_hi[0]) {
+      range_hi[0] = Re; range_hi[1] = (double) atom->tag[i];
+      range_hi[2] = (double) vf::drag_laws().index(*used);
     }
-    if (Re > 0.0 && Re < lo && (range_lo[0] == 0.0 || Re < range_lo[0])) {
-      range_lo[0] = Re; range_lo[1] = (double) atom->tag[i]; range_lo[2] = (double) (int) used;
+    if (Re > 0.0 && Re < used->re_lo && (range_lo[0] == 0.0 || Re < range_lo[0])) {
+      range_lo[0] = Re; range_lo[1] = (double) atom->tag[i];
+      range_lo[2] = (double) vf::drag_laws().index(*used);
     }
     vf::add3(f[i], F, f[i]);
     for (int d = 0; d < 3; d++) total[d] += F[d];
 
-    if (torque_law != vf::TorqueLaw::NONE) {
+    if (torque_law->acts) {
       double W[3], M[3];
       vf::sub3(s.omega, omega[i], W);    // seed eq. 30: W = omega_i - omega_p,i
-      vf::rotational_torque(torque_law, rho, mu, D, Re, W, M);
+      vf::rotational_torque(*torque_law, rho, mu, D, Re, W, M);
       vf::add3(torque[i], M, torque[i]);
       for (int d = 0; d < 3; d++) total[3 + d] += M[d];
     }

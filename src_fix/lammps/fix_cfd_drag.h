@@ -46,8 +46,8 @@ class FixCfdDrag : public Fix {
 
  private:
   vf::FieldGrid grid;
-  vf::DragLaw law;
-  vf::TorqueLaw torque_law;
+  const vf::DragLaw *law;           // from vf::drag_laws(), resolved once
+  const vf::TorqueLaw *torque_law;  // from vf::torque_laws()
   int law_set;
   double rho_user, mu_user;       // < 0: from the field
   double length_user;             // fiber length for the slender-body log; < 0: per fiber
@@ -65,7 +65,7 @@ class FixCfdDrag : public Fix {
   double total[8], total_all[8];  // force (3), torque (3), max Re_p, min relaxation time
   int total_reduced;
   int warned_hi, warned_lo;       // Re_p above / below the law's range already reported
-  double range_hi[3], range_lo[3];    // this step's worst bead out of range: Re_p, tag, law
+  double range_hi[3], range_lo[3];    // this step's worst bead out of range: Re_p, tag, law index
   double **state;                 // per-atom output: local gas state and Re_p
   int ncol;                       // NCOL, or NCOL_DRW with dispersion
   int drw_on;                     // keyword dispersion drw

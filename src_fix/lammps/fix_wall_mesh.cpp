@@ -58,9 +58,9 @@ bool is_stl(const std::string &s)
 /* ---------------------------------------------------------------------- */
 
 FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), model(IMPULSE), vymode(VY_SPHERE), startcheck(1), scale(1.0),
-    core(0.5), estar(0.0), vy_sphere(0.0), rmax(0.0), index_built(0), rods(1), rods_active(0),
-    warned_core(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
+    Fix(lmp, narg, arg), model(vf::WallContact::IMPULSE), vymode(VY_SPHERE), startcheck(1),
+    scale(1.0), core(0.5), estar(0.0), vy_sphere(0.0), rmax(0.0), index_built(0), rods(1),
+    rods_active(0), warned_core(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
     legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), skin(0.0), nmax_c(0),
     usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr)
 {
@@ -100,10 +100,9 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "model") {
       need(1);
-      const std::string m = arg[iarg + 1];
-      if (m == "impulse") model = IMPULSE;
-      else if (m == "hertz") model = HERTZ;
-      else error->all(FLERR, "Fix wall/mesh model must be impulse or hertz, got {}", m);
+      const vf::WallModel *m = vf::wall_models().find(arg[iarg + 1]);
+      if (!m) error->all(FLERR, "Fix wall/mesh: {}", vf::wall_models().unknown(arg[iarg + 1]));
+      model = m->contact;
       iarg += 2;
     } else if (key == "wall") {
       need(2);
@@ -187,7 +186,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
 
   estar = vf::equivalent_modulus(mat);
   vy_sphere = vf::yield_velocity_sphere(mat.yield, estar, mat.rho);
-  if (model == HERTZ) damping = std::make_unique<vf::HertzDamping>();
+  if (hertz()) damping = std::make_unique<vf::HertzDamping>();
 
   // per wall: impacts and impulse (x, y, z); then the rod impacts of all walls
   tally.assign(4 * files.size() + 1, 0.0);
@@ -242,7 +241,7 @@ FixWallMesh::~FixWallMesh()
 int FixWallMesh::setmask()
 {
   int mask = POST_INTEGRATE;
-  if (model == HERTZ) mask |= POST_FORCE;
+  if (hertz()) mask |= POST_FORCE;
   return mask;
 }
 
@@ -393,7 +392,7 @@ void FixWallMesh::check_rods_start()
       if (j < 0) continue;    // reported by the first step
       j = domain->closest_image(i, j);
       if (!(atom->mask[j] & groupbit)) continue;
-      const double R = std::min(atom->radius[i], atom->radius[j]) * (model == HERTZ ? core : 1.0);
+      const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
       double lo[3], hi[3];
       for (int c = 0; c < 3; c++) {
         lo[c] = std::min(x[i][c], x[j][c]) - R;
@@ -439,7 +438,7 @@ void FixWallMesh::setup(int /*vflag*/)
   if (startcheck) check_start();
   if (startcheck && rods_active) check_rods_start();
   warned_core = 0;
-  if (model == HERTZ) {
+  if (hertz()) {
     contact_forces(1);
     if (rods_active) rod_forces(1);
     stop_on_hertz_error();
@@ -459,7 +458,7 @@ void FixWallMesh::post_integrate()
   if (rods_active)
     for (int i = 0; i < nlocal; i++) rodmoved[i] = 0.0;
 
-  const double rfac = model == HERTZ ? core : 1.0;
+  const double rfac = hertz() ? core : 1.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     double p0[3], d[3];
@@ -487,7 +486,7 @@ void FixWallMesh::post_integrate()
     sweep_bead(i, p0, 1.0);
   }
   if (rods_active) rod_contacts();
-  if (model == HERTZ) stop_on_hertz_error();
+  if (hertz()) stop_on_hertz_error();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -650,7 +649,7 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
   const double *radius = atom->radius, *rmass = atom->rmass;
   const double dt = update->dt;
   {
-    const double R = radius[i] * (model == HERTZ ? core : 1.0);
+    const double R = radius[i] * (hertz() ? core : 1.0);
     const double m = rmass[i], I = 0.4 * m * radius[i] * radius[i];
     double d[3];
     int nb = 0;
@@ -681,7 +680,7 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
       }
       const double vn = -vf::dot3(v[i], n);
       double *tw = &tally[4 * tri[kbest].wall];
-      if (model == HERTZ && vimpact[i] > 0.0) {
+      if (hertz() && vimpact[i] > 0.0) {
         // the bead went through the soft shell while in a contact: counted with that contact
         if (!warned_core) {
           warned_core = 1;
@@ -693,7 +692,7 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
                          (long) atom->tag[i], core, files[tri[kbest].wall], vn, vimpact[i]);
         }
       } else {
-        if (model == HERTZ) {
+        if (hertz()) {
           // the soft shell was crossed within one step: a contact starts at the hard core
           hertz_contact_start(i, std::max(vn, 1e-30), tri[kbest].wall,
                               " (its hard core, within one step)");
@@ -763,7 +762,7 @@ void FixWallMesh::rod_contacts()
     for (int m = 0; m < atom->num_bond[i]; m++) {
       const int j = partner(i, m);
       if (j < 0) continue;
-      const double R = std::min(atom->radius[i], atom->radius[j]) * (model == HERTZ ? core : 1.0);
+      const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
       const int isnear = rod_far(i, m, j, R) ? 0 : 1;
       near |= isnear;
       rodlist.push_back({i, j, m, (int) (std::min(tag[i], atom->bond_atom[i][m]) % 2), isnear});
@@ -829,7 +828,7 @@ int FixWallMesh::rod_one(int i, int j, int m)
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const double Rb = std::min(radius[i], radius[j]);
-  const double R = Rb * (model == HERTZ ? core : 1.0);
+  const double R = Rb * (hertz() ? core : 1.0);
   if (rod_far(i, m, j, R)) return 0;
   double da[3], db[3];
   vf::sub3(x[i], xleg[i], da);
@@ -890,7 +889,7 @@ int FixWallMesh::rod_one(int i, int j, int m)
   const double vy = vymode == VY_SPHERE ? vy_sphere
                                         : vf::yield_velocity_mass(mat.yield, estar, Rb, ms);
   int counted = 1;
-  if (model == HERTZ) {
+  if (hertz()) {
     const int slot = rod_slot(i, (double) atom->tag[j], 1);
     double *rs = &rodstate[i][slot * NRS];
     if (rs[RVIMP] > 0.0) {
@@ -999,7 +998,7 @@ void FixWallMesh::unpack_reverse_comm(int n, int *list, double *buf)
 
 void FixWallMesh::post_force(int)
 {
-  if (model == HERTZ) {
+  if (hertz()) {
     contact_forces(0);
     if (rods_active) rod_forces(0);
     stop_on_hertz_error();

@@ -50,9 +50,10 @@ class FixWallMesh : public Fix {
   double memory_usage() override;
 
  private:
-  enum { IMPULSE, HERTZ };
   enum { VY_SPHERE, VY_MASS };
-  int model, vymode, startcheck;
+  vf::WallContact model;    // of the entry of vf::wall_models() named by keyword model
+  bool hertz() const { return model == vf::WallContact::HERTZ; }
+  int vymode, startcheck;
   double scale;         // STL length unit in metres
   double core;          // hertz: hard-core radius fraction for the no-tunnelling sweep
   vf::ImpactMaterial mat;

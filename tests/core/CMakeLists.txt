@@ -1,6 +1,6 @@
 # Core unit tests (no framework, no LAMMPS): one program per core module, each run by ctest.
 # Every test carries the label `core`; with VF_SANITIZE also `sanitize`.
-set(VF_CORE_TESTS test_beadrod test_fluid_drag test_impact test_stability
+set(VF_CORE_TESTS test_beadrod test_fluid_drag test_registries test_impact test_stability
   test_field_dispersion test_trimesh)
 foreach(t ${VF_CORE_TESTS})
   add_executable(${t} ${t}.cpp)

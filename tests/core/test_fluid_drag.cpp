@@ -28,6 +28,11 @@ using vf_test::uniform;
 namespace {
 
 const double RHO = 1.2, MU = 1.8e-5, D = 2e-5, LSEG = 1e-4, LF = 1e-2;
+const DragLaw &PAPER = drag_laws().get("paper"), &STOKES = drag_laws().get("stokes"),
+              &STOKES_RFT = drag_laws().get("stokes/rft"), &COTTON = drag_laws().get("cotton"),
+              &SPHERE = drag_laws().get("sphere");
+const TorqueLaw &T_NONE = torque_laws().get("no"), &T_STOKES = torque_laws().get("stokes"),
+                &T_LUKERCHENKO = torque_laws().get("lukerchenko");
 
 void unit(double u[3])
 {
@@ -53,15 +58,16 @@ void split(const double v[3], const double t[3], double vn[3], double vt[3])
   sub3(v, vt, vn);
 }
 
-double force(DragLaw law, const double v[3], const double t[3], double F[3], double *stiff = nullptr)
+double force(const DragLaw &law, const double v[3], const double t[3], double F[3],
+             double *stiff = nullptr)
 {
-  return law == DragLaw::SPHERE ? sphere_drag(RHO, MU, D, v, F, stiff)
+  return &law == &SPHERE ? sphere_drag(RHO, MU, D, v, F, stiff)
                                 : fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, nullptr, stiff);
 }
 
 // spectral radius of the Jacobian -dF/dv by central differences (eigenvalues of a 3x3 real
 // matrix from its characteristic cubic, complex pairs included)
-double jacobian_radius(DragLaw law, const double v[3], const double t[3])
+double jacobian_radius(const DragLaw &law, const double v[3], const double t[3])
 {
   double J[3][3];
   const double h = 1e-6 * len3(v);
@@ -106,8 +112,9 @@ void test_stokes()
     split(v, t, vn, vt);
     const double lg = std::log(LF / D);
     // STOKES: slender body, STOKES_RFT: Lighthill/Gray-Hancock constants +-1/2
-    for (DragLaw law : {DragLaw::STOKES, DragLaw::STOKES_RFT}) {
-      const double cn = law == DragLaw::STOKES ? 0.0 : 0.5, ct = law == DragLaw::STOKES ? 0.0 : -0.5;
+    for (const DragLaw *lp : {&STOKES, &STOKES_RFT}) {
+      const DragLaw &law = *lp;
+      const double cn = lp == &STOKES ? 0.0 : 0.5, ct = lp == &STOKES ? 0.0 : -0.5;
       const double kn = 4.0 * PI * MU * LSEG / (lg + cn), kt = 2.0 * PI * MU * LSEG / (lg + ct);
       const double Re = fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, cdv, &stiff);
       CHECK_REL(Re, RHO * D * len3(v) / MU, 1e-12);
@@ -121,7 +128,7 @@ void test_stokes()
   }
   // no relative velocity: no force, but the stiffness is there (linear law)
   const double zero[3] = {0, 0, 0};
-  fiber_drag(DragLaw::STOKES, RHO, MU, D, LSEG, LF, zero, t, F, nullptr, &stiff);
+  fiber_drag(STOKES, RHO, MU, D, LSEG, LF, zero, t, F, nullptr, &stiff);
   CHECK(len3(F) == 0.0 && stiff > 0.0);
 }
 
@@ -148,7 +155,7 @@ void test_paper()
     // flow from either side of the rod: theta in [0, pi/2] is the acute angle
     at_angle(t, rep % 2 ? th : PI - th, V, v);
     split(v, t, vn, vt);
-    CHECK_REL(fiber_drag(DragLaw::PAPER, RHO, MU, D, LSEG, LF, v, t, F, cdv), Re, 1e-12);
+    CHECK_REL(fiber_drag(PAPER, RHO, MU, D, LSEG, LF, v, t, F, cdv), Re, 1e-12);
     CHECK_REL(cdv[0], cdn(Re, th), 1e-9);
     CHECK_REL(cdv[1], cdt(Re, th), 1e-9);
     // eq. 26-27: F_{n,t} = 1/2 rho C_{Dn,t} D l |V| V_{n,t}
@@ -169,7 +176,7 @@ void test_cotton_sphere()
     const double Re = std::pow(10.0, uniform(-1.5, 0.5)), V = Re * MU / (RHO * D);
     at_angle(t, uniform(0.0, PI), V, v);
     split(v, t, vn, vt);
-    fiber_drag(DragLaw::COTTON, RHO, MU, D, LSEG, LF, v, t, F);
+    fiber_drag(COTTON, RHO, MU, D, LSEG, LF, v, t, F);
     const double k = 0.5 * RHO * cotton_cd(Re) * D * LSEG * V;
     for (int d = 0; d < 3; d++) CHECK_CLOSE(F[d], k * vn[d] + 0.5 * k * vt[d], 1e-12, k * V);
   }
@@ -190,7 +197,7 @@ void test_cotton_sphere()
   unit(t);
   unit(v);
   double F2[3];
-  fiber_drag(DragLaw::SPHERE, RHO, MU, D, LSEG, LF, v, t, F);
+  fiber_drag(SPHERE, RHO, MU, D, LSEG, LF, v, t, F);
   sphere_drag(RHO, MU, D, v, F2);
   for (int d = 0; d < 3; d++) CHECK(F[d] == F2[d]);
 }
@@ -199,20 +206,22 @@ void test_stiffness()
 {
   // stiff bounds the spectral radius of -dF/dv (the drag's rate of velocity relaxation)
   double t[3], v[3], worst_paper = 0.0;
-  for (DragLaw law : {DragLaw::PAPER, DragLaw::COTTON, DragLaw::SPHERE})
+  for (const DragLaw *lp : {&PAPER, &COTTON, &SPHERE})
     for (int rep = 0; rep < 200; rep++) {
+      const DragLaw &law = *lp;
       unit(t);
-      const double lo = law == DragLaw::COTTON ? -1.5 : -3.0, hi = law == DragLaw::COTTON ? 0.5 : 5.0;
+      const double lo = &law == &COTTON ? -1.5 : -3.0, hi = &law == &COTTON ? 0.5 : 5.0;
       double Re = std::pow(10.0, uniform(lo, hi));
-      if (law == DragLaw::SPHERE && std::fabs(Re - 1000.0) < 2.0) Re = 990.0;    // the switch
-      if (law == DragLaw::COTTON && std::fabs(Re - 0.8) < 1e-3) Re = 0.79;
+      if (&law == &SPHERE && std::fabs(Re - 1000.0) < 2.0) Re = 990.0;    // the switch
+      if (&law == &COTTON && std::fabs(Re - 0.8) < 1e-3) Re = 0.79;
       at_angle(t, uniform(0.02, PI - 0.02), Re * MU / (RHO * D), v);
       double F[3], stiff;
       force(law, v, t, F, &stiff);
       const double rad = jacobian_radius(law, v, t);
       if (!CHECK(rad <= stiff * (1.0 + 1e-6)))
-        std::printf("  law %d Re %.3g: Jacobian radius %.6g > stiffness %.6g\n", (int) law, Re, rad, stiff);
-      if (law == DragLaw::PAPER) {
+        std::printf("  law %s Re %.3g: Jacobian radius %.6g > stiffness %.6g\n", law.name, Re,
+                    rad, stiff);
+      if (&law == &PAPER) {
         double vn[3], vt[3];
         split(v, t, vn, vt);
         double cdv[2];
@@ -221,7 +230,7 @@ void test_stiffness()
         worst_paper = std::max(worst_paper, rad / k);
       }
       // sphere: exact, the radius is k (1 + slope) along V_rel
-      if (law == DragLaw::SPHERE) CHECK_REL(rad, stiff, 1e-6);
+      if (&law == &SPHERE) CHECK_REL(rad, stiff, 1e-6);
     }
   // the paper law's measured factor 2.30 (fluid_drag.h) stays under the bound's 2.5
   std::printf("paper law: largest Jacobian radius / max(k_n, k_t) = %.3f (bound %.2f)\n", worst_paper,
@@ -238,33 +247,33 @@ void test_torque()
     const double Wm = len3(W);
     // Stokes: M = pi mu D^3 W; the seed's eq. 30, M = rho/64 C_w D^5 |W| W, C_w = 64 pi / Re_w,
     // Re_w = rho D^2 |W| / mu, is the same
-    rotational_torque(TorqueLaw::STOKES, RHO, MU, D, 0.0, W, M);
+    rotational_torque(T_STOKES, RHO, MU, D, 0.0, W, M);
     const double Rew = RHO * D * D * Wm / MU, Cw = 64.0 * PI / Rew;
     for (int d = 0; d < 3; d++) {
       CHECK_CLOSE(M[d], PI * MU * D * D * D * W[d], 1e-12, PI * MU * D * D * D * Wm);
       CHECK_CLOSE(M[d], RHO / 64.0 * Cw * std::pow(D, 5) * Wm * W[d], 1e-12, PI * MU * D * D * D * Wm);
     }
-    CHECK_REL(torque_stiffness(TorqueLaw::STOKES, MU, D, 0.0), PI * MU * D * D * D, 1e-14);
+    CHECK_REL(torque_stiffness(T_STOKES, MU, D, 0.0), PI * MU * D * D * D, 1e-14);
     // Lukerchenko: the finite-Re factor 1 + 0.0044 Re_p^(1/2)
     const double Re = uniform(0.0, 400.0);
-    rotational_torque(TorqueLaw::LUKERCHENKO, RHO, MU, D, Re, W, M);
+    rotational_torque(T_LUKERCHENKO, RHO, MU, D, Re, W, M);
     for (int d = 0; d < 3; d++)
       CHECK_CLOSE(M[d], PI * MU * D * D * D * (1.0 + 0.0044 * std::sqrt(Re)) * W[d], 1e-12,
                   PI * MU * D * D * D * Wm);
     // stiffness = dM/dW by central differences
-    for (TorqueLaw law : {TorqueLaw::STOKES, TorqueLaw::LUKERCHENKO})
+    for (const TorqueLaw *law : {&T_STOKES, &T_LUKERCHENKO})
       for (int c = 0; c < 3; c++) {
         double Wp[3], Wn[3], Mp[3], Mn[3];
         copy3(W, Wp), copy3(W, Wn);
         Wp[c] += 1e-6 * Wm, Wn[c] -= 1e-6 * Wm;
-        rotational_torque(law, RHO, MU, D, Re, Wp, Mp);
-        rotational_torque(law, RHO, MU, D, Re, Wn, Mn);
-        const double k = torque_stiffness(law, MU, D, Re);
+        rotational_torque(*law, RHO, MU, D, Re, Wp, Mp);
+        rotational_torque(*law, RHO, MU, D, Re, Wn, Mn);
+        const double k = torque_stiffness(*law, MU, D, Re);
         for (int r = 0; r < 3; r++)
           CHECK_ABS((Mp[r] - Mn[r]) / (2e-6 * Wm), r == c ? k : 0.0, 1e-8 * k);
       }
-    rotational_torque(TorqueLaw::NONE, RHO, MU, D, Re, W, M);
-    CHECK(len3(M) == 0.0 && torque_stiffness(TorqueLaw::NONE, MU, D, Re) == 0.0);
+    rotational_torque(T_NONE, RHO, MU, D, Re, W, M);
+    CHECK(len3(M) == 0.0 && torque_stiffness(T_NONE, MU, D, Re) == 0.0);
   }
 }
 
