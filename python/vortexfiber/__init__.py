@@ -30,6 +30,14 @@ def plugin_path() -> pathlib.Path:
     return path
 
 
+def styles() -> dict[str, dict[str, str]]:
+    """The drag laws, torque laws and wall models the plug-in knows, with one-line descriptions:
+    ``{"drag": {"paper": "...", ...}, "torque": {...}, "wall_model": {...}}`` (docs/extending.md)."""
+    from ._styles import styles as _read
+
+    return _read()
+
+
 def __getattr__(name: str):
     """``vortexfiber.Scene``: the general scene, imported on first use (``import lammps`` loads
     this package through the plug-in hook and must stay light)."""

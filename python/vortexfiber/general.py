@@ -17,6 +17,7 @@ from typing import Sequence
 
 import numpy as np
 
+from . import _styles
 from . import fiber as vf_fiber
 from . import geometry, materials, stl
 from .field import AIR_DENSITY, AIR_VISCOSITY, from_function
@@ -25,9 +26,6 @@ from .scene import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, check_folder, 
 from .scene_input import SceneFiles, input_text, plan
 
 UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
-WALL_MODELS = ("impulse", "hertz")
-DRAG_LAWS = ("paper", "stokes", "stokes/rft", "cotton", "sphere")
-TORQUES = ("no", "stokes", "lukerchenko")
 OUTSIDE = ("error", "still", "free")
 FIELD_TYPES = ("uniform", "linear", "grid", "cfd")
 HOLDS = ("free", "clamped", "drawn")
@@ -115,7 +113,7 @@ class Wall:
         _vec(self.offset, f"{where} offset")
         if isinstance(self.friction, bool) or not isinstance(self.friction, (int, float)) or not self.friction >= 0:
             raise ValueError(f"{where} friction must be a number >= 0, got {self.friction!r}")
-        _choice(self.model, WALL_MODELS, f"{where} model")
+        _styles.check("wall_model", self.model, f"{where} model")
         _choice(self.vy, ("sphere", "mass"), f"{where} vy")
         if self.wall_modulus is not None:
             e, nu = _vec(self.wall_modulus, f"{where} wall_modulus (E, nu)", 2)
@@ -186,8 +184,9 @@ class Field:
 
     def check(self) -> None:
         _choice(self.type, FIELD_TYPES, "field type")
-        for name, choices in (("drag", DRAG_LAWS), ("torque", TORQUES), ("outside", OUTSIDE)):
-            _choice(getattr(self, name), choices, f"field {name}")
+        _styles.check("drag", self.drag, "field drag")
+        _styles.check("torque", self.torque, "field torque")
+        _choice(self.outside, OUTSIDE, "field outside")
         _vec(self.velocity, "field velocity")
         _vec(self.offset, "field offset")
         _positive(self.length_scale, "field length_scale")

@@ -34,6 +34,7 @@ from typing import Sequence
 
 import numpy as np
 
+from . import _styles
 from . import fiber as vf_fiber
 from . import geometry, outputs
 from .field import AIR_DENSITY, AIR_VISCOSITY, NozzleSurrogate, from_function
@@ -264,8 +265,9 @@ class NozzleScene:
     def __post_init__(self) -> None:
         if self.nozzle is None:
             self.nozzle = geometry.condition(self.condition)
-        if self.drag not in ("paper", "stokes", "stokes/rft", "cotton", "sphere"):
-            raise ValueError(f"unknown drag law {self.drag!r}")
+        _styles.check("drag", self.drag, "drag law")
+        _styles.check("torque", self.torque, "torque law")
+        _styles.check("wall_model", self.wall_model, "wall_model")
         for name in ("fiber_length", "rod_length", "draw_speed", "duration", "dump_interval", "field_spacing"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
