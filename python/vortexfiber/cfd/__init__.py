@@ -116,9 +116,11 @@ def mach(g, temperature: float = 293.0) -> dict:
 def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | pathlib.Path = "cfd-B",
         jet_speed: float = DEFAULT_JET_SPEED, iterations: int | None = None, spacing: float = 1e-4,
         nozzle: geometry.Nozzle | None = None, say=print, progress=None, extensions: int = 2,
-        require_converged: bool = True, initial_from: str | pathlib.Path | None = None) -> dict:
+        require_converged: bool = True, initial_from: str | pathlib.Path | None = None,
+        average_last: int | None = None) -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
     Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
+    ``average_last``: iterations averaged into the exported mean field (default per mesh).
     ``initial_from``: a finished ``cfd`` folder of the same nozzle on another mesh whose solution
     is mapped onto this mesh as the start (the solve then needs fewer iterations). ``progress``:
     the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
@@ -129,7 +131,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     nozzle = nozzle or geometry.condition(condition)
     case = out / "case"
     meta_p = case / "vortexfiber-case.json"
-    s = CaseSettings(mesh=mesh, jet_speed=jet_speed, iterations=iterations, nprocs=nprocs)
+    s = CaseSettings(mesh=mesh, jet_speed=jet_speed, iterations=iterations, nprocs=nprocs, average_last=average_last)
     if meta_p.exists():
         old = json.loads(meta_p.read_text())
         same = (old["nozzle"] == asdict(nozzle) and old["settings"]["mesh"] == mesh

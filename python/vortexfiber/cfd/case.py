@@ -29,13 +29,15 @@ WALLS = ("housing", "spindle")
 # background cell size (mm) per mesh level; the refinement levels on top are the same for all
 # three, so the cell size halves at each of them everywhere (a consistent mesh family, seed Fig. 10)
 MESH_LEVELS = {"coarse": 0.6, "medium": 0.4, "fine": 0.3}
-# iterations (SIMPLEC from rest) and the averaging window at the end of them
-ITERATIONS = {"coarse": 500, "medium": 1200, "fine": 1200}
-AVERAGE_LAST = 200
+# iterations (SIMPLE from rest) and the averaging window at the end of them: on the medium and fine
+# meshes the swirl oscillates with a period of 200-300 iterations, so the mean spans about two
+AVERAGE_LAST = {"coarse": 200, "medium": 500, "fine": 500}
+ITERATIONS = {"coarse": 500, "medium": 1500, "fine": 1200}
 
 # jet inflow speed (m/s, normal to the jet entry disks) giving the seed's characteristic 90 m/s
-# within 1 mm above the spindle inlet face for condition B (calibrated, docs/cfd.md)
-DEFAULT_JET_SPEED = 575.0
+# within 1 mm above the spindle inlet face for condition B, on the exported mean field of the
+# medium mesh (calibrated, docs/cfd.md)
+DEFAULT_JET_SPEED = 720.0
 
 
 class CFDError(RuntimeError):
@@ -58,7 +60,7 @@ class CaseSettings:
     mesh: str = "medium"
     jet_speed: float = DEFAULT_JET_SPEED    # m/s into the jet orifices
     iterations: int | None = None            # default ITERATIONS[mesh]
-    average_last: int = AVERAGE_LAST
+    average_last: int | None = None          # default AVERAGE_LAST[mesh], at most half the iterations
     nprocs: int = 2
     nu: float = AIR_VISCOSITY / AIR_DENSITY  # kinematic viscosity of air (m^2/s)
     intensity: float = 0.05                  # jet turbulence intensity
@@ -74,6 +76,8 @@ class CaseSettings:
             raise ValueError(f"jet_speed must be > 0 m/s, got {self.jet_speed}")
         if self.iterations is None:
             self.iterations = ITERATIONS[self.mesh]
+        if self.average_last is None:
+            self.average_last = min(AVERAGE_LAST[self.mesh], self.iterations // 2)
         if self.iterations < 20 or not 0 < self.average_last < self.iterations:
             raise ValueError(f"need iterations >= 20 and 0 < average_last < iterations, got "
                              f"{self.iterations}, {self.average_last}")
