@@ -73,3 +73,12 @@ def test_api_checks_the_ensemble_arguments(tmp_path):
     assert sorted(scenes) == [("A", 0), ("A", 1), ("B", 0), ("B", 1)]
     assert scenes["A", 1].shape_noise == 2e-9 and scenes["A", 1].shape_seed == sweep.realisation_seed(5, 1)
     assert scenes["A", 1].shape_seed == scenes["B", 1].shape_seed != scenes["A", 0].shape_seed
+    # --first-realisation K continues the numbering: realisation K of a second sweep is the
+    # perturbation a sweep of K + 1 realisations would have given its last one
+    ext = sweep.check_sweep(tmp_path / "s", "A", 1, realisations=2, first_realisation=2)
+    base = sweep.check_sweep(tmp_path / "s", "A", 1, realisations=4)
+    assert sorted(ext) == [("A", 2), ("A", 3)]
+    assert [ext["A", k].bow_azimuth for k in (2, 3)] == [base["A", k].bow_azimuth for k in (2, 3)]
+    assert base["A", 2].bow_azimuth != base["A", 1].bow_azimuth
+    with pytest.raises(ValueError, match="first_realisation must be a whole number >= 0"):
+        sweep.check_sweep(tmp_path / "s", "A", 1, first_realisation=-1)

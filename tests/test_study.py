@@ -60,6 +60,35 @@ def test_study_command(tmp_path, capsys):
     assert "not run" not in out                      # the two sweeps hold all seven conditions
     assert "sweep.json" in cli_error(capsys, ["study", str(tmp_path / "none")])
     assert "already in another sweep" in cli_error(capsys, ["study", str(tmp_path / "s1"), str(tmp_path / "s1")])
-    doc["realisations"] = 10
+    doc["perturbation"] = pert | {"delta": 2e-5}
     (tmp_path / "s2" / "sweep.json").write_text(json.dumps(doc))
-    assert "realisations (10) differs" in cli_error(capsys, ["study", str(tmp_path / "s1"), str(tmp_path / "s2")])
+    assert "perturbation" in cli_error(capsys, ["study", str(tmp_path / "s1"), str(tmp_path / "s2")])
+
+
+def _sweep(folder, conds, ks, field="CFD B", cycles=2.0):
+    folder.mkdir()
+    runs = {c: [{"realisation": k, "field": field, "beads": 106, "timestep_s": 3e-8, "planned_interval_s": 1.5e-3,
+                 "free_end": {"n_cycles": 2, "cycles": {"wrap_angle": [30.0], "amplitude": [1e-3]}}} for k in ks]
+            for c in conds}
+    doc = {"realisations": len(ks), "first_realisation": ks[0], "perturbation": {"kind": "bow", "delta": 1e-5},
+           "observables": {c: obs(cycles, n=len(ks)) for c in conds}, "runs": runs}
+    (folder / "sweep.json").write_text(json.dumps(doc))
+    return doc
+
+
+def test_an_ensemble_extended_by_a_second_sweep(tmp_path, capsys):
+    """Realisations 0-2 and 3-6 of B in two sweeps are one ensemble of 7; the same realisation
+    twice, or another field, is refused."""
+    a = _sweep(tmp_path / "a", "BE", [0, 1, 2])
+    b = _sweep(tmp_path / "b", "B", [3, 4, 5, 6])
+    doc = study.load(tmp_path / "a", tmp_path / "b")
+    assert doc["realisations"] == {"B": 7, "E": 3}
+    assert doc["observables"]["B"] == a["observables"]["B"] + b["observables"]["B"]
+    assert [r["realisation"] for r in doc["runs"]["B"]] == list(range(7))
+    assert study.markdown(doc).startswith("realisations per condition: B 7, E 3; mean")
+    _sweep(tmp_path / "c", "B", [2, 3])
+    assert "condition B realisation(s) 2 already in another sweep" in cli_error(
+        capsys, ["study", str(tmp_path / "a"), str(tmp_path / "c")])
+    _sweep(tmp_path / "d", "B", [7, 8], field="CFD B medium")
+    with pytest.raises(ValueError, match="condition B has field .* not one ensemble"):
+        study.load(tmp_path / "a", tmp_path / "d")

@@ -124,6 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     p_sweep.add_argument("--duration", type=_positive_float, default=None, help="simulated time (s)")
     p_sweep.add_argument("--realisations", type=_whole_number_at_least_1, default=1,
                          help="runs per condition, each with its initial shape perturbed (default 1)")
+    p_sweep.add_argument("--first-realisation", type=_whole_number_at_least_0, default=0, metavar="K",
+                         help="number the realisations from K (default 0): a second sweep with K = the first's "
+                              "--realisations extends its ensembles with new perturbations ('study' merges them)")
     p_sweep.add_argument("--perturbation", choices=("bow", "beads"), default="bow",
                          help="bow: realisation k turns the initial bow by k x delta degrees; beads: every free "
                               "bead moved by delta metres in a random transverse direction (docs/observables.md)")
@@ -254,7 +257,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         from .sweep import check_sweep, run_sweep
 
         extra = {} if args.duration is None else {"duration": args.duration}
-        extra.update(realisations=args.realisations, perturbation=args.perturbation, delta=args.delta,
+        extra.update(realisations=args.realisations, first_realisation=args.first_realisation,
+                     perturbation=args.perturbation, delta=args.delta,
                      seed=args.seed, field_source=args.field, **scene.preset(args.preset))
         if args.cfd_dir is not None:
             extra["cfd_root"] = args.cfd_dir

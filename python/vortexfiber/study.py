@@ -149,8 +149,8 @@ def ensemble_table(doc: dict) -> str:
 
 def markdown(doc: dict) -> str:
     """The ensemble table and the statements table of the merged sweeps (:func:`load`)."""
-    n = doc["realisations"]
-    lines = [f"{n} realisations per condition; mean +- sd [95 % interval of the mean].", "", ensemble_table(doc),
+    lines = [f"{realisations_text(doc['realisations'])}; mean +- sd [95 % interval of the mean].", "",
+             ensemble_table(doc),
              "| seed | statement | ensemble | verdict |", "|---|---|---|---|"]
     for r in judge_all(doc):
         st = r["statement"]
@@ -159,27 +159,60 @@ def markdown(doc: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+# what the runs of one condition must share to be merged from several sweeps into one ensemble
+SAME_SCENE = ("field", "beads", "timestep_s", "planned_interval_s")
+
+
+def _indices(d: dict, c: str) -> list[int]:
+    """The realisation numbers of condition c's runs in sweep.json d."""
+    k0 = d.get("first_realisation", 0)
+    return [int(r.get("realisation", k0 + i)) for i, r in enumerate(d["runs"].get(c, []))] or \
+        list(range(k0, k0 + len(d["observables"][c])))
+
+
 def load(*folders: str | pathlib.Path) -> dict:
     """The observables of one or several sweep folders (``sweep.json``), merged by condition: a
-    study run as several sweeps of the same scene (e.g. while CFD fields are still being made).
-    The sweeps must have the same realisations and perturbation, and no condition twice."""
+    study run as several sweeps (e.g. while CFD fields are still being made), or an ensemble
+    extended by a sweep with ``--first-realisation``. The sweeps must have the same perturbation;
+    a condition in several sweeps must have other realisation numbers in each and the same scene
+    (field, beads, time step, duration). ``realisations`` is the count per condition."""
     doc: dict = {"observables": {}, "runs": {}}
+    seen: dict[str, set[int]] = {}
     for folder in folders:
         p = pathlib.Path(folder) / "sweep.json"
         if not p.is_file():
             raise FileNotFoundError(f"{folder} has no sweep.json: run 'python -m vortexfiber sweep --realisations N "
                                     f"--out {folder}' first")
         d = json.loads(p.read_text())
-        for key in ("realisations", "perturbation"):
-            if key in doc and d[key] != doc[key]:
-                raise ValueError(f"{folder}: its {key} ({d[key]}) differs from the other sweeps' ({doc[key]})")
-            doc[key] = d[key]
-        twice = set(d["observables"]) & set(doc["observables"])
-        if twice:
-            raise ValueError(f"{folder}: condition(s) {', '.join(sorted(twice))} already in another sweep")
-        doc["observables"].update(d["observables"])
-        doc["runs"].update(d.get("runs", {}))
+        if "perturbation" in doc and d["perturbation"] != doc["perturbation"]:
+            raise ValueError(f"{folder}: its perturbation ({d['perturbation']}) differs from the other sweeps' "
+                             f"({doc['perturbation']})")
+        doc["perturbation"] = d["perturbation"]
+        for c, rows in d["observables"].items():
+            ks = _indices(d, c)
+            twice = seen.setdefault(c, set()) & set(ks)
+            if twice:
+                raise ValueError(f"{folder}: condition {c} realisation(s) {', '.join(map(str, sorted(twice)))} "
+                                 f"already in another sweep (run it with --first-realisation past them)")
+            runs = d["runs"].get(c, [])
+            for key in SAME_SCENE:
+                old = {r.get(key) for r in doc["runs"].get(c, [])}
+                new = {r.get(key) for r in runs}
+                if old and new and old != new:
+                    raise ValueError(f"{folder}: condition {c} has {key} {sorted(map(str, new))}, the other "
+                                     f"sweep(s) {sorted(map(str, old))}: not one ensemble")
+            seen[c] |= set(ks)
+            doc["observables"].setdefault(c, []).extend(rows)
+            doc["runs"].setdefault(c, []).extend(runs)
+    doc["realisations"] = {c: len(rows) for c, rows in doc["observables"].items()}
     return doc
+
+
+def realisations_text(counts: dict[str, int]) -> str:
+    """'24 realisations per condition', or the count of each condition where they differ."""
+    if len(set(counts.values())) == 1:
+        return f"{next(iter(counts.values()))} realisations per condition"
+    return "realisations per condition: " + ", ".join(f"{c} {n}" for c, n in sorted(counts.items()))
 
 
 # the seed's figure groups: one dimension varied about B

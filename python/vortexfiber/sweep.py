@@ -100,15 +100,16 @@ def perturbed(params: dict, k: int, perturbation: str, delta: float, seed: int) 
 
 def check_sweep(out: str | pathlib.Path, conditions: Iterable[str], jobs: int, force: bool = False,
                 realisations: int = 1, perturbation: str = "bow", delta: float | None = None, seed: int = 0,
-                **params) -> dict[tuple[str, int], scene.NozzleScene]:
+                first_realisation: int = 0, **params) -> dict[tuple[str, int], scene.NozzleScene]:
     """Check every argument of :func:`run_sweep` without writing anything; returns the scenes by
     (condition, realisation). ``ValueError`` for a bad condition, job or realisation count,
-    perturbation, delta, seed or scene parameter, ``FileExistsError`` for an output folder that
+    perturbation, delta, seed, first realisation or scene parameter, ``FileExistsError`` for an output folder that
     is not empty (without ``force``)."""
     conds = check_conditions(conditions)
     _whole(jobs, "jobs", 1)
     n = _whole(realisations, "realisations", 1)
     _whole(seed, "seed", 0)
+    k0 = _whole(first_realisation, "first_realisation", 0)
     if perturbation not in PERTURBATIONS:
         raise ValueError(f"unknown perturbation {perturbation!r}: choose from {', '.join(PERTURBATIONS)}")
     delta = PERTURBATIONS[perturbation] if delta is None else delta
@@ -122,7 +123,7 @@ def check_sweep(out: str | pathlib.Path, conditions: Iterable[str], jobs: int, f
             raise ValueError(f"cfd_root (--cfd-dir) {str(root)!r} is not a folder")
     scenes = {(c, k): scene.NozzleScene(condition=c, **perturbed(params, k, perturbation, float(delta), seed),
                                         **({} if root is None else {"cfd_dir": str(pathlib.Path(root) / f"cfd-{c}")}))
-              for c in conds for k in range(n)}
+              for c in conds for k in range(k0, k0 + n)}
     scene.check_folder(out, force)
     return scenes
 
@@ -215,13 +216,17 @@ def _analyse(folder: pathlib.Path, plots: bool):
 
 def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jobs: int = 2,
               verbose: bool = True, force: bool = False, realisations: int = 1, perturbation: str = "bow",
-              delta: float | None = None, seed: int = 0, progress=None, **params) -> dict:
+              delta: float | None = None, seed: int = 0, first_realisation: int = 0, progress=None,
+              **params) -> dict:
     """Write and run the nozzle scene of each condition and realisation (``params`` are
     :class:`vortexfiber.scene.NozzleScene` fields, the same for all), analyse them and write
     ``out/sweep.json``, ``out/conditions_z.png`` (realisation 0 of each condition) and
     ``out/ensemble_z.png`` (bands) and ``out/ensemble_cycles.png`` (wrap angle and amplitude per cycle; both
-    with more than one realisation). One realisation: folders ``out/<condition>``; more:
-    ``out/<condition>/r<k>``. Returns the content of sweep.json.
+    with more than one realisation). One realisation: folders ``out/<condition>``; more, or a
+    ``first_realisation`` other than 0: ``out/<condition>/r<k>``. Returns the content of sweep.json.
+
+    ``first_realisation`` K numbers the realisations K ... K + realisations - 1, so that a second
+    sweep extends an ensemble with new perturbations (``vortexfiber study`` merges them).
 
     Every argument is checked before anything is written: the conditions (known, each once),
     ``jobs`` and ``realisations`` >= 1, the perturbation and its ``delta``, ``seed`` >= 0, the
@@ -230,7 +235,8 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
 
     ``progress``: one line per running LAMMPS job and a bar of the finished runs
     (:mod:`vortexfiber.progress`; default: on a terminal)."""
-    scenes = check_sweep(out, conditions, jobs, force, realisations, perturbation, delta, seed, **params)
+    scenes = check_sweep(out, conditions, jobs, force, realisations, perturbation, delta, seed, first_realisation,
+                         **params)
     delta = PERTURBATIONS[perturbation] if delta is None else float(delta)
     conds = list(dict.fromkeys(c for c, _ in scenes))
     n = int(realisations)
@@ -240,7 +246,7 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     out.mkdir(parents=True, exist_ok=True)
 
     def folder(c: str, k: int) -> pathlib.Path:
-        return out / c if n == 1 else out / c / f"r{k:02d}"
+        return out / c if n == 1 and not first_realisation else out / c / f"r{k:02d}"
 
     files = {ck: scene.write(folder(*ck), sc, force=force) for ck, sc in scenes.items()}
 
@@ -249,7 +255,7 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
 
     def one(ck: tuple[str, int]) -> float:
         t = time.perf_counter()
-        label = f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 else "")
+        label = f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 or first_realisation else "")
         plan = files[ck].scene_info()["run"]
         with display.job(label, plan["nsteps"], plan["dt"]) if display else contextlib.nullcontext() as job:
             run_script(files[ck].input, cwd=files[ck].folder, log=files[ck].log.name, progress=job)
@@ -285,6 +291,7 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
              {"mean_wrap_angle_deg": s["free_end"]["mean_wrap_angle"]} for c, (s, *_) in summaries.items()}
     doc = {
         "realisations": n,
+        "first_realisation": int(first_realisation),
         "perturbation": {"kind": perturbation, "delta": delta, "unit": "deg" if perturbation == "bow" else "m",
                          "seed": seed},
         "wall_time_s": time.perf_counter() - t0,
