@@ -193,6 +193,12 @@ def _jet_pressure(case: pathlib.Path, jet_speed: float, rho: float = 1.225) -> f
     return float(rho * (p + 0.5 * jet_speed ** 2))
 
 
+def _where(w: dict) -> str:
+    if w["y_mm"] is None:
+        return ""
+    return ", y {:.2f} to {:.2f} mm, r {:.2f} to {:.2f} mm".format(*w["y_mm"], *w["r_mm"])
+
+
 def summary_text(s: dict) -> str:
     sol, f, ma = s["solve"], s["flow"], s["mach"]
     cs = s["characteristic_speed_m_s"]
@@ -212,8 +218,8 @@ def summary_text(s: dict) -> str:
         "cross-section mean speeds (m/s) at y (mm): " + ", ".join(f"{k:+.1f}: {v:.1f}"
                                                                   for k, v in s["section_speeds_m_s"].items()),
         f"Mach number (incompressible field, air 293 K): max {ma['max']:.2f}; Ma > 0.3 in "
-        f"{ma['fluid_volume_fraction_above_0.3']:.1%} of the fluid ({ma['volume_above_0.3_mm3']:.1f} mm^3), "
-        f"y {ma['where_above_0.3']['y_mm']} mm, r {ma['where_above_0.3']['r_mm']} mm",
+        f"{ma['fluid_volume_fraction_above_0.3']:.1%} of the fluid ({ma['volume_above_0.3_mm3']:.1f} mm^3)"
+        + _where(ma['where_above_0.3']),
         f"jet supply: {s['jet_speed_m_s']:.0f} m/s, total pressure {s['jet_total_pressure_gauge_Pa'] / 1e6:.3f} MPa gauge "
         "(incompressible estimate)",
         f"field grid: {s['field']} ({s['field_mb']:.1f} MB); figures: {', '.join(s['figures'])}",
