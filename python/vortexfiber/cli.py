@@ -114,13 +114,20 @@ def main(argv: list[str] | None = None) -> int:
                        help="steps to run (default: the scene's duration)")
     p_gen.add_argument("--write-only", action="store_true", help="write the scene's files, do not run it")
     p_gen.set_defaults(parser=p_gen)
-    p_sweep = sub.add_parser("sweep", help="run the nozzle scene for several conditions, one process each")
+    p_sweep = sub.add_parser("sweep", help="run the nozzle scene for several conditions, one process each (or one "
+                                           "MPI partition each, --mpi)")
     p_sweep.add_argument("--conditions", type=_conditions, default="ABCDEFG",
                          help="conditions to run, each once (default ABCDEFG)")
     p_sweep.add_argument("--out", default="vortexfiber-sweep", help="output folder (new or empty)")
     p_sweep.add_argument("--force", action="store_true",
                          help="use a non-empty --out: remove the older sweep's results in it first")
-    p_sweep.add_argument("--jobs", type=_whole_number_at_least_1, default=2, help="processes at a time (>= 1)")
+    p_sweep.add_argument("--jobs", type=_whole_number_at_least_1, default=2,
+                         help="processes at a time (>= 1); with --mpi: the analysis processes after the MPI job")
+    p_sweep.add_argument("--mpi", type=_whole_number_at_least_1, default=None, metavar="N",
+                         help="run LAMMPS as one MPI job of N partitions of one rank (mpirun -np N lmp -partition "
+                              "Nx1; 1 <= N <= the number of runs), on the machines mpirun reaches, with the same "
+                              "results; its driver is written to OUT/partitions; the progress shows the finished "
+                              "runs only (docs/nozzle_scene.md)")
     p_sweep.add_argument("--duration", type=_positive_float, default=None, help="simulated time (s)")
     p_sweep.add_argument("--realisations", type=_whole_number_at_least_1, default=1,
                          help="runs per condition, each with its initial shape perturbed (default 1)")
@@ -263,10 +270,11 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         if args.cfd_dir is not None:
             extra["cfd_root"] = args.cfd_dir
         try:
-            check_sweep(args.out, args.conditions, args.jobs, args.force, **extra)
+            check_sweep(args.out, args.conditions, args.jobs, args.force, mpi=args.mpi, **extra)
         except (ValueError, FileExistsError) as e:
             sub_parser.error(str(e))
-        run_sweep(args.out, args.conditions, jobs=args.jobs, force=args.force, progress=_progress(args), **extra)
+        run_sweep(args.out, args.conditions, jobs=args.jobs, force=args.force, progress=_progress(args), mpi=args.mpi,
+                  **extra)
         return 0
     if args.cmd == "cfd":
         from . import cfd

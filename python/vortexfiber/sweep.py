@@ -16,9 +16,9 @@ condition is run ``realisations`` times with its initial shape perturbed by a se
 A scene's ``drag_extra`` (keywords appended to ``fix cfd/drag``) may hold ``{seed}``, replaced by
 an integer drawn from (``seed``, k): the hook for a stochastic dispersion model of the drag.
 
-With MPI partitions instead of processes, by hand: write the folders with
-``vortexfiber.scene.write`` and run ``mpirun -np 7 lmp -partition 7x1 -in in.nozzle`` with a
-``uloop``/``world`` variable selecting the folder (docs/nozzle_scene.md)."""
+With ``mpi`` N (``--mpi N``), the runs go to one MPI job of N LAMMPS partitions instead of N
+processes (:mod:`vortexfiber.partitions`, ``mpirun -np N lmp -partition Nx1``): the same results,
+on as many machines as mpirun reaches; ``jobs`` is then the number of analysis processes."""
 from __future__ import annotations
 
 import contextlib
@@ -32,12 +32,12 @@ from typing import Iterable
 
 import numpy as np
 
-from . import geometry, plot, progress as vf_progress, scene, stats
+from . import geometry, partitions, plot, progress as vf_progress, scene, stats
 from .demo import analyse
 from .run import run_script
 
 
-SWEEP_OUTPUTS = ("sweep.json", "conditions_z.png", "ensemble_z.png", "ensemble_cycles.png")
+SWEEP_OUTPUTS = ("sweep.json", "conditions_z.png", "ensemble_z.png", "ensemble_cycles.png", partitions.FOLDER)
 PERTURBATIONS = {"bow": 1e-5, "beads": 1e-9}     # kind: default delta (degrees, metres)
 
 # the observables of an ensemble (docs/observables.md): key, label, unit scale, unit, higher is better
@@ -100,11 +100,12 @@ def perturbed(params: dict, k: int, perturbation: str, delta: float, seed: int) 
 
 def check_sweep(out: str | pathlib.Path, conditions: Iterable[str], jobs: int, force: bool = False,
                 realisations: int = 1, perturbation: str = "bow", delta: float | None = None, seed: int = 0,
-                first_realisation: int = 0, **params) -> dict[tuple[str, int], scene.NozzleScene]:
+                first_realisation: int = 0, mpi: int | None = None,
+                **params) -> dict[tuple[str, int], scene.NozzleScene]:
     """Check every argument of :func:`run_sweep` without writing anything; returns the scenes by
     (condition, realisation). ``ValueError`` for a bad condition, job or realisation count,
-    perturbation, delta, seed, first realisation or scene parameter, ``FileExistsError`` for an output folder that
-    is not empty (without ``force``)."""
+    perturbation, delta, seed, first realisation, ``mpi`` (None, or 1 to the number of runs) or scene parameter,
+    ``FileExistsError`` for an output folder that is not empty (without ``force``)."""
     conds = check_conditions(conditions)
     _whole(jobs, "jobs", 1)
     n = _whole(realisations, "realisations", 1)
@@ -124,6 +125,8 @@ def check_sweep(out: str | pathlib.Path, conditions: Iterable[str], jobs: int, f
     scenes = {(c, k): scene.NozzleScene(condition=c, **perturbed(params, k, perturbation, float(delta), seed),
                                         **({} if root is None else {"cfd_dir": str(pathlib.Path(root) / f"cfd-{c}")}))
               for c in conds for k in range(k0, k0 + n)}
+    if mpi is not None:
+        partitions.check_partitions(mpi, len(scenes))
     scene.check_folder(out, force)
     return scenes
 
@@ -217,7 +220,7 @@ def _analyse(folder: pathlib.Path, plots: bool):
 def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jobs: int = 2,
               verbose: bool = True, force: bool = False, realisations: int = 1, perturbation: str = "bow",
               delta: float | None = None, seed: int = 0, first_realisation: int = 0, progress=None,
-              **params) -> dict:
+              mpi: int | None = None, **params) -> dict:
     """Write and run the nozzle scene of each condition and realisation (``params`` are
     :class:`vortexfiber.scene.NozzleScene` fields, the same for all), analyse them and write
     ``out/sweep.json``, ``out/conditions_z.png`` (realisation 0 of each condition) and
@@ -233,10 +236,14 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
     scene parameters, and ``out`` (new or empty; with ``force`` the results of an older sweep,
     its sweep.json, plots and condition folders, are removed first).
 
-    ``progress``: one line per running LAMMPS job and a bar of the finished runs
-    (:mod:`vortexfiber.progress`; default: on a terminal)."""
+    ``mpi`` N: the LAMMPS runs as one MPI job of N partitions of one rank (:mod:`vortexfiber.partitions`;
+    its driver in ``out/partitions``), N at most the number of runs; ``jobs`` then only sets the analysis
+    processes. A run that fails stops the job, and the error names its folder with its log's last lines.
+
+    ``progress``: one line per running LAMMPS job and a bar of the finished runs; with ``mpi`` the bar
+    only (:mod:`vortexfiber.progress`; default: on a terminal)."""
     scenes = check_sweep(out, conditions, jobs, force, realisations, perturbation, delta, seed, first_realisation,
-                         **params)
+                         mpi, **params)
     delta = PERTURBATIONS[perturbation] if delta is None else float(delta)
     conds = list(dict.fromkeys(c for c, _ in scenes))
     n = int(realisations)
@@ -250,12 +257,21 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
 
     files = {ck: scene.write(folder(*ck), sc, force=force) for ck, sc in scenes.items()}
 
-    display = vf_progress.for_sweep(progress, len(files), jobs)
+    display = vf_progress.for_sweep(progress, len(files), 0 if mpi else jobs)
     say = display.write if display else lambda msg: print(msg, flush=True)
+
+    def name(ck: tuple[str, int]) -> str:
+        return f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 or first_realisation else "")
+
+    def ended(i: int, t: float, part: int) -> None:     # run i of an MPI job ended on partition part
+        if display:
+            display.done.update(1)
+        if verbose:
+            say(f"{name(list(files)[i])}: LAMMPS done in {t:.1f} s (partition {part})")
 
     def one(ck: tuple[str, int]) -> float:
         t = time.perf_counter()
-        label = f"condition {ck[0]}" + (f" realisation {ck[1]}" if n > 1 or first_realisation else "")
+        label = name(ck)
         plan = files[ck].scene_info()["run"]
         with display.job(label, plan["nsteps"], plan["dt"]) if display else contextlib.nullcontext() as job:
             run_script(files[ck].input, cwd=files[ck].folder, log=files[ck].log.name, progress=job)
@@ -265,8 +281,12 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
 
     t0 = time.perf_counter()
     try:
-        with ThreadPoolExecutor(max_workers=jobs) as pool:          # each task waits on one lmp process
-            times = dict(zip(files, pool.map(one, files)))
+        if mpi:
+            times = dict(zip(files, partitions.run_folders(out / partitions.FOLDER, [f.folder for f in files.values()],
+                                                           mpi, on_done=ended)))
+        else:
+            with ThreadPoolExecutor(max_workers=jobs) as pool:      # each task waits on one lmp process
+                times = dict(zip(files, pool.map(one, files)))
     finally:
         if display:
             display.close()
@@ -291,6 +311,7 @@ def run_sweep(out: str | pathlib.Path, conditions: Iterable[str] = "ABCDEFG", jo
              {"mean_wrap_angle_deg": s["free_end"]["mean_wrap_angle"]} for c, (s, *_) in summaries.items()}
     doc = {
         "realisations": n,
+        "mpi_partitions": mpi,
         "first_realisation": int(first_realisation),
         "perturbation": {"kind": perturbation, "delta": delta, "unit": "deg" if perturbation == "bow" else "m",
                          "seed": seed},
