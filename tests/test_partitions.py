@@ -3,18 +3,16 @@ results of the process pool; the queue runs more folders than partitions, each a
 process; a failing run is reported by folder with its log; bad values write nothing."""
 from __future__ import annotations
 
+import io
 import json
 import re
 
 import pytest
 
 from test_cli import cli_error
-from vortexfiber import cli, partitions, sweep
+from vortexfiber import cli, partitions, scene, sweep
 
-def _last_frame(path) -> list[str]:
-    lines = path.read_text().splitlines()
-    start = max(i for i, ln in enumerate(lines) if ln.startswith("ITEM: TIMESTEP"))
-    return lines[start:]
+FINAL = "write_dump all custom final.dump id x y z vx vy vz modify sort id format float %.17g"
 
 
 def _thermo(path) -> list[str]:
@@ -42,14 +40,22 @@ def _without_times(doc: dict) -> dict:
     return doc
 
 
-def test_partitions_give_the_results_of_the_process_pool(tmp_path, capsys):
+def test_partitions_give_the_results_of_the_process_pool(tmp_path, monkeypatch):
     args = ["sweep", "--conditions", "AB", "--realisations", "2", "--duration", "2e-5"]
     pool, mpi = tmp_path / "pool", tmp_path / "mpi"
+    # both sweeps also write the final state in full precision (%.17g: every bit of a double)
+    template = scene.template
+    monkeypatch.setattr(scene, "template", lambda values=None: template(values).replace(
+        'print "NOZZLE_SCENE_DONE', FINAL + '\nprint "NOZZLE_SCENE_DONE'))
     assert cli.main(args + ["--out", str(pool), "--jobs", "2"]) == 0
+    shown = io.StringIO()                         # the progress display, as on a terminal
+    monkeypatch.setattr(cli, "_progress", lambda _: shown)
     assert cli.main(args + ["--out", str(mpi), "--mpi", "2", "--jobs", "1"]) == 0
-    printed = capsys.readouterr().out
-    # 4 runs on 2 partitions: the queue hands each partition a second run after its first
-    ends = re.findall(r"condition ([AB]) realisation (\d): LAMMPS done in [\d.]+ s \(partition (\d)\)", printed)
+    # the bar of the finished runs; 4 runs on 2 partitions: the queue hands each partition a
+    # second run after its first
+    assert "runs done 100%" in shown.getvalue() and "4/4 runs" in shown.getvalue()
+    ends = re.findall(r"condition ([AB]) realisation (\d): LAMMPS done in [\d.]+ s \(partition (\d)\)",
+                      shown.getvalue())
     assert sorted(c + k for c, k, _ in ends) == ["A0", "A1", "B0", "B1"] and {p for *_, p in ends} == {"0", "1"}
     assert sorted(p.name for p in mpi.iterdir()) == sorted([p.name for p in pool.iterdir()] + ["partitions"])
     a, b = (json.loads((d / "sweep.json").read_text()) for d in (pool, mpi))
@@ -58,8 +64,10 @@ def test_partitions_give_the_results_of_the_process_pool(tmp_path, capsys):
     for c in "AB":
         for k in (0, 1):
             run_a, run_b = pool / c / f"r{k:02d}", mpi / c / f"r{k:02d}"
-            # the same trajectory to the last printed digit: final positions and the thermo rows
-            assert _last_frame(run_b / "nozzle.dump") == _last_frame(run_a / "nozzle.dump")
+            # the same trajectory: the final state to the last bit, every dump frame and thermo row
+            final = (run_b / "final.dump").read_text()
+            assert final == (run_a / "final.dump").read_text() and final.count("\n") > 100
+            assert (run_b / "nozzle.dump").read_text() == (run_a / "nozzle.dump").read_text()
             assert _thermo(run_b / "log.lammps") == _thermo(run_a / "log.lammps") != []
             assert "NOZZLE_SCENE_DONE" in (run_b / "log.lammps").read_text()
     # the driver stays beside the runs, the queue's lock file does not
