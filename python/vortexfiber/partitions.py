@@ -6,7 +6,7 @@ folder's input, then ``clear``s LAMMPS and deletes the input's variables, so the
 as in a new ``lmp`` process, and takes the next run until none is left.
 
 The driver files stay in ``root`` (default ``<sweep>/partitions``): ``driver.in``, one
-``run_<k>.in`` per run and ``log.lammps`` (the universe log: which partition took which run).
+``run_<k>.in`` per run and ``log.lammps`` (LAMMPS's universe log).
 A run that stops LAMMPS stops every partition (LAMMPS aborts the MPI job): :class:`PartitionError`
 then names each folder that failed, with the last lines of its log, and those interrupted or
 never started."""
