@@ -109,7 +109,8 @@ def run_folders(root: str | pathlib.Path, folders: Sequence[str | pathlib.Path],
                 on_done: Callable[[int, float, int], None] | None = None,
                 timeout: float | None = None) -> list[float]:
     """Run ``folder/input`` in every folder as one MPI job of ``partitions`` partitions of one
-    rank (:func:`write_driver` into ``root``). A run has completed when its log holds ``done``.
+    rank (:func:`write_driver` into ``root``). A run has completed when a line of its log starts
+    with ``done`` (what its input prints last).
     ``on_done(k, seconds, partition)`` is called as run k (index into ``folders``) ends.
     Returns each run's wall time (s, from the job's start or the end of the partition's previous
     run to the end of the run). ``PartitionError`` unless every run completed and mpirun ended
@@ -148,7 +149,7 @@ def run_folders(root: str | pathlib.Path, folders: Sequence[str | pathlib.Path],
         text = (f / log).read_text(errors="replace") if (f / log).is_file() else None
         if text is None:
             problems.append(f"  {f}: not started")
-        elif done in text:
+        elif re.search(f"^{re.escape(done)}", text, re.MULTILINE):     # printed (the echoed command starts "print")
             continue
         elif re.search(r"^ERROR", text, re.MULTILINE):
             problems.append(f"  {f}: FAILED; the last lines of {f / log}:\n{_tail(f / log)}")
