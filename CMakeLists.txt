@@ -12,6 +12,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(VF_CORE_ONLY "build only the engine-neutral core (no LAMMPS plug-in)" OFF)
 option(VF_BUILD_TESTS "build the core unit tests (ctest)" OFF)
 option(VF_SANITIZE "build the core and its tests with -fsanitize=address,undefined" OFF)
+# VF_DEBIAN_LAMMPS: the launcher vortexfiber-lmp against Debian's liblammps-dev (20220106), built
+# when that package (and libfmt-dev) is found; never in `pip install .` (docs/engines.md)
+option(VF_DEBIAN_LAMMPS "build vortexfiber-lmp where Debian's liblammps-dev is found" ON)
 if(NOT CMAKE_BUILD_TYPE)
   if(VF_SANITIZE)
     set(CMAKE_BUILD_TYPE Debug)
@@ -64,6 +67,7 @@ endif()
 list(GET _vf_paths 0 LAMMPS_INCLUDE_DIR)
 list(GET _vf_paths 1 MPI_INCLUDE_DIR)
 list(GET _vf_paths 2 LAMMPS_VERSION_STRING)
+list(GET _vf_paths 3 LAMMPS_VERSION_NUMBER)
 message(STATUS "vortexfiber: LAMMPS headers ${LAMMPS_INCLUDE_DIR}, MPI headers ${MPI_INCLUDE_DIR}, version ${LAMMPS_VERSION_STRING}")
 
 # the LAMMPS plug-in: a MODULE whose LAMMPS and MPI symbols resolve from the host process
@@ -71,9 +75,33 @@ file(GLOB VF_LAMMPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src_fi
 add_library(vortexfiberplugin MODULE ${VF_LAMMPS_SOURCES})
 target_include_directories(vortexfiberplugin PRIVATE ${LAMMPS_INCLUDE_DIR} ${MPI_INCLUDE_DIR})
 target_compile_definitions(vortexfiberplugin PRIVATE LAMMPS_SMALLBIG
-  VF_LAMMPS_VERSION="${LAMMPS_VERSION_STRING}")
+  VF_LAMMPS_VERSION="${LAMMPS_VERSION_STRING}" VF_LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
 target_link_libraries(vortexfiberplugin PRIVATE vortexfiber_core)
 set_target_properties(vortexfiberplugin PROPERTIES PREFIX "" SUFFIX ".so")
+
+# vortexfiber-lmp: an executable linking Debian's liblammps (no PLUGIN package there), the
+# same fixes compiled against its headers (LAMMPS 29 Sep 2021), Debian's OpenMPI and fmt
+if(VF_DEBIAN_LAMMPS AND NOT DEFINED SKBUILD_PROJECT_NAME)
+  find_package(LAMMPS CONFIG QUIET PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/LAMMPS
+    NO_DEFAULT_PATH)
+  find_package(fmt CONFIG QUIET)
+  if(LAMMPS_FOUND AND fmt_FOUND)
+    message(STATUS "vortexfiber: Debian LAMMPS ${LAMMPS_VERSION} found: building vortexfiber-lmp")
+    set(_vf_glue ${VF_LAMMPS_SOURCES})    # the fixes, without the plug-in entry point
+    list(REMOVE_ITEM _vf_glue ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/lammps/plugin.cpp)
+    add_executable(vortexfiber-lmp ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/main.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/fmt_bridge.cpp ${_vf_glue})
+    target_include_directories(vortexfiber-lmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/lammps)
+    target_compile_options(vortexfiber-lmp PRIVATE
+      -include ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/fmt_bridge.h)
+    target_compile_definitions(vortexfiber-lmp PRIVATE VF_LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION})
+    target_link_libraries(vortexfiber-lmp PRIVATE vortexfiber_core LAMMPS::lammps fmt::fmt)
+    install(TARGETS vortexfiber-lmp RUNTIME DESTINATION bin)
+  else()
+    message(STATUS "vortexfiber: Debian's liblammps-dev and libfmt-dev not both found: no "
+      "vortexfiber-lmp (apt-get install liblammps-dev libfmt-dev)")
+  endif()
+endif()
 
 if(DEFINED SKBUILD_PROJECT_NAME)
   install(TARGETS vortexfiberplugin vortexfiber_styles LIBRARY DESTINATION vortexfiber/lib)

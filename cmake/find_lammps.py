@@ -1,4 +1,5 @@
-"""Print the LAMMPS include dir, the MPI include dir and the LAMMPS version string (;-separated)
+"""Print the LAMMPS include dir, the MPI include dir, the LAMMPS version string and its number
+(yyyymmdd) (;-separated)
 for CMake, located from the installed `lammps` and `mpich` Python packages (without importing
 lammps, which needs libmpi at import)."""
 import datetime
@@ -28,4 +29,4 @@ if mpi_inc is None:
 text = (pkg / "__init__.py").read_text()
 num = next(l.split("=")[1].strip() for l in text.splitlines() if l.startswith("__version__"))
 d = datetime.datetime.strptime(num, "%Y%m%d")
-print(f"{inc};{mpi_inc};{d.day} {d.strftime('%b %Y')}", end="")
+print(f"{inc};{mpi_inc};{d.day} {d.strftime('%b %Y')};{d.strftime('%Y%m%d')}", end="")

@@ -30,12 +30,17 @@ def two_fibers() -> list[fiber.Fiber]:
 
 
 def main() -> None:
+    """Each data file twice: for atom_style bpm/sphere (NAME.data) and, for LAMMPS builds without
+    the BPM package (Debian's LAMMPS 20220106), for hybrid bond sphere (NAME.hybrid.data)."""
     HERE.mkdir(exist_ok=True)
     box = 1e-3
-    fiber.write_data(HERE / "crimped_fiber.data", crimped_fiber(), box=(-box, box, -box, box, -box, box))
-    fiber.write_data(HERE / "cantilever_50.data", fiber.cantilever(1e-3, 50),
-                     box=(-1e-4, 1.2e-3, -1.2e-3, 1.2e-3, -1e-4, 1e-4))
-    fiber.write_data(HERE / "two_fibers.data", two_fibers(), box=(-box, box, -box, box, -box, box))
+    cube = (-box, box, -box, box, -box, box)
+    files = [("crimped_fiber", crimped_fiber(), cube),
+             ("cantilever_50", fiber.cantilever(1e-3, 50), (-1e-4, 1.2e-3, -1.2e-3, 1.2e-3, -1e-4, 1e-4)),
+             ("two_fibers", two_fibers(), cube)]
+    for name, fibers, b in files:
+        fiber.write_data(HERE / f"{name}.data", fibers, box=b)
+        fiber.write_data(HERE / f"{name}.hybrid.data", fibers, box=b, atom_style="hybrid bond sphere")
 
 
 if __name__ == "__main__":

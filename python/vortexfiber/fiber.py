@@ -186,11 +186,20 @@ def hairpin(leg: float, radius: float, n_rods: int | None = None, rod_length: fl
     return polyline(verts, n_rods, rod_length, diameter, density)
 
 
+ATOM_STYLES = ("bpm/sphere", "hybrid bond sphere")   # the bead atom styles write_data writes
+
+
 def write_data(path: str | pathlib.Path, fibers: Fiber | Iterable[Fiber], box: Sequence[float] | None = None,
-               margin: float = 1e-3, atom_type: int | Sequence[int] = 1, atom_types: int = 1) -> pathlib.Path:
+               margin: float = 1e-3, atom_type: int | Sequence[int] = 1, atom_types: int = 1,
+               atom_style: str = "bpm/sphere") -> pathlib.Path:
     """Write a LAMMPS data file for ``atom_style bpm/sphere``: beads, one bond per rod, molecule
     id = fiber id (1, 2, ...). ``box`` is (xlo, xhi, ylo, yhi, zlo, zhi); the default is the
-    fibers' bounding box grown by ``margin``. ``atom_type``: one type for all beads, or one per fiber."""
+    fibers' bounding box grown by ``margin``. ``atom_type``: one type for all beads, or one per fiber.
+    ``atom_style="hybrid bond sphere"`` writes the same beads for LAMMPS builds without the BPM
+    package (Debian's LAMMPS 20220106, docs/engines.md)."""
+    if atom_style not in ATOM_STYLES:
+        raise ValueError(f"atom_style must be one of {', '.join(ATOM_STYLES)}, got {atom_style!r}")
+    hybrid = atom_style != "bpm/sphere"
     fibers = [fibers] if isinstance(fibers, Fiber) else list(fibers)
     if not fibers:
         raise ValueError("write_data needs at least one fiber")
@@ -210,17 +219,20 @@ def write_data(path: str | pathlib.Path, fibers: Fiber | Iterable[Fiber], box: S
         raise ValueError(f"bead {k + 1} at {allpts[k].tolist()} lies outside the box {tuple(box)}")
     natoms = len(allpts)
     nbonds = sum(f.n_rods for f in fibers)
-    lines = ["LAMMPS data file: vortexfiber bead-rod fibers (atom_style bpm/sphere)", "",
+    lines = [f"LAMMPS data file: vortexfiber bead-rod fibers (atom_style {atom_style})", "",
              f"{natoms} atoms", f"{nbonds} bonds", f"{atom_types} atom types", "1 bond types", "",
              f"{box[0]:.17g} {box[1]:.17g} xlo xhi", f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
-             f"{box[4]:.17g} {box[5]:.17g} zlo zhi", "", "Atoms # bpm/sphere", ""]
+             f"{box[4]:.17g} {box[5]:.17g} zlo zhi", "", f"Atoms # {'hybrid' if hybrid else 'bpm/sphere'}", ""]
     atom_id, bonds, vel = 0, [], []
     for mol, (f, atype) in enumerate(zip(fibers, types), start=1):
         first = atom_id + 1
         for p, rho in zip(f.points, f.bead_densities):
             atom_id += 1
-            lines.append(f"{atom_id} {mol} {atype} {f.diameter:.17g} {rho:.17g} "
-                         f"{p[0]:.17g} {p[1]:.17g} {p[2]:.17g}")
+            xyz = f"{p[0]:.17g} {p[1]:.17g} {p[2]:.17g}"
+            if hybrid:    # id type x y z, then bond (molecule) and sphere (diameter density)
+                lines.append(f"{atom_id} {atype} {xyz} {mol} {f.diameter:.17g} {rho:.17g}")
+            else:
+                lines.append(f"{atom_id} {mol} {atype} {f.diameter:.17g} {rho:.17g} {xyz}")
         bonds += [(first + k, first + k + 1) for k in range(f.n_rods)]
         shape = (len(f.points), 3)
         v = np.zeros(shape) if f.velocity is None else np.broadcast_to(f.velocity, shape)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numbers
+import os
 import pathlib
 import shutil
 import subprocess
@@ -36,20 +37,60 @@ def _venv_tool(name: str) -> str:
     return found
 
 
+ENGINES = ("pypi", "debian")   # run_script's engines (docs/engines.md)
+DEBIAN_MPIRUN = "/usr/bin/mpirun.openmpi"   # the MPI Debian's liblammps is built with
+
+
+def debian_launcher() -> pathlib.Path:
+    """``vortexfiber-lmp``, the launcher for Debian's LAMMPS 20220106 (docs/engines.md): the
+    ``VORTEXFIBER_LMP`` environment variable, else next to the plug-in (a CMake build folder),
+    else on PATH."""
+
+    from ._lammps_hook import plugin_dir
+
+    env = os.environ.get("VORTEXFIBER_LMP")
+    if env:
+        if not pathlib.Path(env).is_file():
+            raise FileNotFoundError(f"VORTEXFIBER_LMP={env}: no such file")
+        return pathlib.Path(env)
+    cand = pathlib.Path(plugin_dir()) / "vortexfiber-lmp"
+    if cand.is_file():
+        return cand
+    found = shutil.which("vortexfiber-lmp")
+    if not found:
+        raise FileNotFoundError("vortexfiber-lmp not found (VORTEXFIBER_LMP, the plug-in folder, PATH): "
+                                "build it with CMake where Debian's liblammps-dev and libfmt-dev are "
+                                "installed (docs/engines.md)")
+    return pathlib.Path(found)
+
+
+def _command(engine: str, nprocs: int) -> list[str]:
+    if engine == "pypi":
+        cmd = [_venv_tool("lmp")]
+        return [_venv_tool("mpirun"), "-np", str(nprocs)] + cmd if nprocs > 1 else cmd
+    if engine == "debian":
+        cmd = [str(debian_launcher())]
+        if nprocs == 1:
+            return cmd
+
+        root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+        return [DEBIAN_MPIRUN, *root, "-np", str(nprocs)] + cmd
+    raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
+
+
 def run_script(script: str | pathlib.Path, variables: Mapping[str, object] | None = None, nprocs: int = 1,
                cwd: str | pathlib.Path | None = None, log: str | None = "log.lammps",
                extra_args: Sequence[str] = (), check: bool = True, timeout: float | None = None,
-               progress: "RunProgress | None" = None) -> subprocess.CompletedProcess:
+               progress: "RunProgress | None" = None, engine: str = "pypi") -> subprocess.CompletedProcess:
     """Run ``lmp -in script`` (under ``mpirun -np nprocs`` if nprocs > 1) with ``-var`` pairs.
     With ``progress`` (a :class:`vortexfiber.progress.RunProgress`), LAMMPS writes its output
-    unbuffered and each line goes to it as it comes; the result is the same."""
+    unbuffered and each line goes to it as it comes; the result is the same. ``engine="debian"``
+    runs ``vortexfiber-lmp`` (Debian's LAMMPS, under Debian's ``mpirun.openmpi``) instead."""
     if isinstance(nprocs, bool) or not isinstance(nprocs, numbers.Integral) or nprocs < 1:
         raise ValueError(f"nprocs (MPI ranks) must be a whole number >= 1, got {nprocs!r}")
     if not pathlib.Path(script).is_file():
         raise FileNotFoundError(f"LAMMPS input script {script} does not exist")
-    cmd = [_venv_tool("lmp"), "-in", str(pathlib.Path(script).resolve())]
-    if nprocs > 1:
-        cmd = [_venv_tool("mpirun"), "-np", str(nprocs)] + cmd
+    cmd = _command(engine, nprocs) + ["-in", str(pathlib.Path(script).resolve())]
     for k, v in (variables or {}).items():
         cmd += ["-var", str(k), str(v)]
     cmd += ["-log", log or "none"] + list(extra_args)

@@ -11,6 +11,7 @@
 #include "fix_beadrod.h"
 
 #include "atom.h"
+#include "lammps_compat.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -21,6 +22,7 @@
 #include "utils.h"
 
 #include "beadrod.h"
+#include "orientation.h"
 #include "stability.h"
 #include "vec3.h"
 
@@ -47,10 +49,10 @@ constexpr int NFWD = 16;    // v(3) omega(3) quat(4) e3(3) eta(3)
 /* ---------------------------------------------------------------------- */
 
 FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), axis(nullptr), carried(nullptr), bead(nullptr), fbuf(nullptr),
-    frame(nullptr), nmax_buf(0)
+    Fix(lmp, narg, arg), axis(nullptr), carried(nullptr), bead(nullptr), orient(nullptr),
+    fbuf(nullptr), frame(nullptr), nmax_buf(0)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, "fix beadrod", error);
+  if (narg < 4) vf_lammps::missing_args(FLERR, "fix beadrod", error);
 
   youngs = utils::numeric(FLERR, arg[3], false, lmp);
   if (youngs <= 0.0) error->all(FLERR, "Fix beadrod Young's modulus must be > 0, got {}", arg[3]);
@@ -75,7 +77,7 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 4;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beadrod " + key, error);
+    if (iarg + 2 > narg) vf_lammps::missing_args(FLERR, "fix beadrod " + key, error);
     const char *val = arg[iarg + 1];
     if (key == "nu") {
       nu = utils::numeric(FLERR, val, false, lmp);
@@ -126,10 +128,16 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
 
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "Fix beadrod needs bonds: use atom_style bpm/sphere");
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag ||
-      !atom->quat_flag)
-    error->all(FLERR, "Fix beadrod needs per-atom radius, rmass, omega, torque and quat: "
-                      "use atom_style bpm/sphere");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix beadrod needs per-atom radius, rmass, omega and torque: use atom_style "
+                      "bpm/sphere, or hybrid bond sphere");
+  // without per-atom quaternions (atom_style hybrid bond sphere, LAMMPS before the BPM package)
+  // the fix carries the bead orientations and turns them every step (docs/engines.md)
+#if VF_LAMMPS_ATOM_QUAT
+  own_orient = atom->quat_flag ? 0 : 1;
+#else
+  own_orient = 1;
+#endif
   if (atom->map_style == Atom::MAP_NONE) error->all(FLERR, "Fix beadrod needs an atom map");
 
   scalar_flag = 1;
@@ -145,7 +153,7 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
   comm_forward = NFWD;
   comm_reverse = NSLOT * NFB;
-  maxexchange = NVAL;
+  maxexchange = NVAL + 4 * own_orient;
   nfibers = 0;
   natoms_known = nbonds_known = 0;
   rodmax = rodmin = 0.0;
@@ -155,6 +163,8 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   dt_stable[0] = dt_stable[1] = 0.0;
 
   grow_arrays(atom->nmax);
+  if (own_orient)
+    for (int i = 0; i < atom->nlocal; i++) set_orient_identity(i);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
 
@@ -165,11 +175,12 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
 
 FixBeadRod::~FixBeadRod()
 {
-  if (modify->get_fix_by_id(id)) {
+  if (vf_lammps::fix_by_id(modify, id)) {
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
   }
   memory->destroy(bead);
+  memory->destroy(orient);
   memory->destroy(axis);
   memory->destroy(carried);
   memory->destroy(fbuf);
@@ -182,7 +193,36 @@ FixBeadRod::~FixBeadRod()
 
 int FixBeadRod::setmask()
 {
-  return PRE_FORCE | POST_FORCE | MIN_POST_FORCE;
+  return PRE_FORCE | POST_FORCE | MIN_POST_FORCE | (own_orient ? POST_INTEGRATE : 0);
+}
+
+/* ----------------------------------------------------------------------
+   the bead orientations: the atoms' quaternions, or the ones this fix carries
+------------------------------------------------------------------------- */
+
+double **FixBeadRod::quat() const
+{
+#if VF_LAMMPS_ATOM_QUAT
+  if (!own_orient) return atom->quat;
+#endif
+  return orient;
+}
+
+void FixBeadRod::set_orient_identity(int i)
+{
+  orient[i][0] = 1.0;
+  orient[i][1] = orient[i][2] = orient[i][3] = 0.0;
+}
+
+// carried orientations: every bead of the group turns with its half-step angular velocity,
+// after the integrator's kick and drift, as fix nve/bpm/sphere turns atom->quat
+void FixBeadRod::post_integrate()
+{
+  double **omega = atom->omega;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) vf::richardson_turn(orient[i], omega[i], dt);
 }
 
 /* ----------------------------------------------------------------------
@@ -222,7 +262,7 @@ void FixBeadRod::capture_rest_state()
     domain->unmap(atom->x[i], atom->image[i], xu);
     mine.push_back((double) tag[i]);
     for (int k = 0; k < 3; k++) mine.push_back(xu[k]);
-    for (int k = 0; k < 4; k++) mine.push_back(atom->quat[i][k]);
+    for (int k = 0; k < 4; k++) mine.push_back(quat()[i][k]);
     mine.push_back(atom->radius[i]);
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
@@ -265,7 +305,7 @@ void FixBeadRod::capture_rest_state()
   // delta from bead a to bead b, minimum image (rods are short)
   auto delta = [&](int a, int b, double d[3]) {
     vf::sub3(X(b), X(a), d);
-    domain->minimum_image(FLERR, d);
+    vf_lammps::minimum_image(domain, FLERR, d);
   };
 
   // order the chains: prev/next of every bead, from the end with the lower atom ID
@@ -395,9 +435,19 @@ void FixBeadRod::init()
     error->all(FLERR, "Fix beadrod needs a ghost cutoff of at least 1.2 x the longest rod ({} m), "
                       "have {} m: use comm_modify cutoff", 1.2 * rodmax, cut);
 
+  // carried orientations turn with the omega of the integrator's half step: before any other
+  // fix changes omega after the integration (fix wall/mesh impacts)
+  if (own_orient)
+    for (int k = 0; k < modify->nfix && modify->fix[k] != this; k++)
+      if (modify->fmask[k] & POST_INTEGRATE)
+        error->all(FLERR, "Fix beadrod {} carries the bead orientations (the atom style has no "
+                          "quaternion) and must turn them before fix {} ({}) acts after the "
+                          "integration: define fix beadrod first", id, modify->fix[k]->id,
+                   modify->fix[k]->style);
+
   // two fixes on the same bead would each pass their own time-step check and together
   // exceed it: one fix beadrod per fiber
-  for (const auto &f : modify->get_fix_by_style("^beadrod$")) {
+  for (const auto &f : vf_lammps::fixes_by_style(modify, "^beadrod$")) {
     if (f == this) continue;
     bigint mine = 0, shared = 0;
     for (int i = 0; i < atom->nlocal; i++)
@@ -775,8 +825,8 @@ void FixBeadRod::evaluate()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   grow_buffers(nall);
-  comm->forward_comm(this);
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = atom->quat;
+  vf_lammps::forward_comm(comm, this);
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = this->quat();
   for (int i = 0; i < nall; i++) {
     for (int k = 0; k < NSLOT * NFB; k++) fbuf[i][k] = 0.0;
     vf::material_frame(quat[i], &bead[i][E3X], &bead[i][ETAX], frame[i], frame[i] + 3);
@@ -821,7 +871,7 @@ void FixBeadRod::evaluate()
     }
   }
 
-  comm->reverse_comm(this);
+  vf_lammps::reverse_comm(comm, this);
   energy_reduced = 0;
 }
 
@@ -857,7 +907,7 @@ double start_component(tagint tag, int k)
 void FixBeadRod::probe(const std::vector<int> &dofs, const double *z, double *y, double p[4],
                        const double e0[4])
 {
-  double **x = atom->x, **quat = atom->quat;
+  double **x = atom->x, **quat = this->quat();
   const double *mass = atom->rmass, *radius = atom->radius;
   const int n = (int) dofs.size();
   std::vector<double> sm(n), sj(n), x0(3 * n), q0(4 * n), fpm(12 * n);
@@ -1094,6 +1144,7 @@ double FixBeadRod::compute_vector(int n)
 void FixBeadRod::grow_arrays(int nmax)
 {
   memory->grow(bead, nmax, NVAL, "beadrod:bead");
+  if (own_orient) memory->grow(orient, nmax, 4, "beadrod:orient");
   memory->grow(axis, nmax, 3, "beadrod:axis");
   memory->grow(carried, nmax, "beadrod:carried");
 }
@@ -1102,32 +1153,43 @@ void FixBeadRod::grow_arrays(int nmax)
 void FixBeadRod::set_arrays(int i)
 {
   for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
+  if (own_orient) set_orient_identity(i);
 }
 
 void FixBeadRod::copy_arrays(int i, int j, int /*delflag*/)
 {
   for (int k = 0; k < NVAL; k++) bead[j][k] = bead[i][k];
+  if (own_orient)
+    for (int k = 0; k < 4; k++) orient[j][k] = orient[i][k];
 }
 
 int FixBeadRod::pack_exchange(int i, double *buf)
 {
   for (int k = 0; k < NVAL; k++) buf[k] = bead[i][k];
-  return NVAL;
+  if (own_orient)
+    for (int k = 0; k < 4; k++) buf[NVAL + k] = orient[i][k];
+  return NVAL + 4 * own_orient;
 }
 
 int FixBeadRod::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < NVAL; k++) bead[nlocal][k] = buf[k];
-  return NVAL;
+  if (own_orient)
+    for (int k = 0; k < 4; k++) orient[nlocal][k] = buf[NVAL + k];
+  return NVAL + 4 * own_orient;
 }
 
-// restart: the per-bead row and the rest mode (0 geometry, 1 straight) of the state
+// restart: the per-bead row, the rest mode (0 geometry, 1 straight) of the state and, when the
+// fix carries them, the bead orientation
 int FixBeadRod::pack_restart(int i, double *buf)
 {
-  buf[0] = NVAL + 2;
+  const int size = size_restart(0);
+  buf[0] = size;
   for (int k = 0; k < NVAL; k++) buf[k + 1] = bead[i][k];
   buf[NVAL + 1] = rest_straight;
-  return NVAL + 2;
+  if (own_orient)
+    for (int k = 0; k < 4; k++) buf[NVAL + 2 + k] = orient[i][k];
+  return size;
 }
 
 void FixBeadRod::unpack_restart(int nlocal, int nth)
@@ -1136,23 +1198,26 @@ void FixBeadRod::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int size = static_cast<int>(extra[nlocal][m]);
-  if (size != NVAL + 2)
+  if (size != size_restart(0))
     error->one(FLERR, "Fix beadrod {}: the restart file holds {} values per bead, this version "
-                      "needs {}: it was written by another version of the fix", id, size - 1,
-               NVAL + 1);
+                      "with {} needs {}: it was written by another version of the fix or with "
+                      "another atom style", id, size - 1,
+               own_orient ? "carried bead orientations" : "atom quaternions", size_restart(0) - 1);
   m++;
   for (int k = 0; k < NVAL; k++) bead[nlocal][k] = extra[nlocal][m++];
-  restore_mode = static_cast<int>(extra[nlocal][m]);
+  restore_mode = static_cast<int>(extra[nlocal][m++]);
+  if (own_orient)
+    for (int k = 0; k < 4; k++) orient[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixBeadRod::size_restart(int /*nlocal*/)
 {
-  return NVAL + 2;
+  return NVAL + 2 + 4 * own_orient;
 }
 
 int FixBeadRod::maxsize_restart()
 {
-  return NVAL + 2;
+  return size_restart(0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1164,7 +1229,7 @@ int FixBeadRod::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*
     const int j = list[k];
     for (int d = 0; d < 3; d++) buf[m++] = atom->v[j][d];
     for (int d = 0; d < 3; d++) buf[m++] = atom->omega[j][d];
-    for (int d = 0; d < 4; d++) buf[m++] = atom->quat[j][d];
+    for (int d = 0; d < 4; d++) buf[m++] = quat()[j][d];
     for (int d = 0; d < 6; d++) buf[m++] = bead[j][E3X + d];
   }
   return m;
@@ -1176,7 +1241,7 @@ void FixBeadRod::unpack_forward_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; i++) {
     for (int d = 0; d < 3; d++) atom->v[i][d] = buf[m++];
     for (int d = 0; d < 3; d++) atom->omega[i][d] = buf[m++];
-    for (int d = 0; d < 4; d++) atom->quat[i][d] = buf[m++];
+    for (int d = 0; d < 4; d++) quat()[i][d] = buf[m++];
     for (int d = 0; d < 6; d++) bead[i][E3X + d] = buf[m++];
   }
 }
@@ -1200,6 +1265,6 @@ void FixBeadRod::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixBeadRod::memory_usage()
 {
-  return (double) atom->nmax * NVAL * sizeof(double) +
+  return (double) atom->nmax * (NVAL + 4 * own_orient) * sizeof(double) +
       (double) nmax_buf * (NSLOT * NFB + 6) * sizeof(double);
 }

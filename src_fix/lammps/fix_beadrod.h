@@ -22,6 +22,7 @@ class FixBeadRod : public Fix {
   void setup(int) override;
   void min_setup(int) override;
   void setup_pre_force(int) override;
+  void post_integrate() override;
   void pre_force(int) override;
   void post_force(int) override;
   void min_post_force(int) override;
@@ -77,6 +78,8 @@ class FixBeadRod : public Fix {
   double *carried;        // per-atom fiber length carried (extract "bead_length")
 
   double **bead;    // per-atom state (see enum)
+  int own_orient;   // 1: the atoms have no quaternion; this fix carries them in orient
+  double **orient;  // per-atom bead orientation (w x y z, body -> space) when own_orient
   double **fbuf;     // forces/torques on owned+ghost beads, one slot per computing bead
   double **frame;    // space-frame bead axis and material normal of owned+ghost beads
   int nmax_buf;
@@ -87,6 +90,8 @@ class FixBeadRod : public Fix {
     double rotation;        // fraction of its kinetic energy in bead rotation
   };
 
+  double **quat() const;
+  void set_orient_identity(int i);
   void capture_rest_state();
   void restore_from_restart();
   bool check_topology();

@@ -9,6 +9,7 @@
 #include "fix_cfd_drag.h"
 
 #include "atom.h"
+#include "lammps_compat.h"
 #include "comm.h"
 #include "error.h"
 #include "memory.h"
@@ -39,14 +40,14 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     total_reduced(0), warned_hi(0), warned_lo(0), state(nullptr), ncol(NCOL), drw_on(0),
     eddy(nullptr), warned_drw(0)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, "fix cfd/drag", error);
+  if (narg < 4) vf_lammps::missing_args(FLERR, "fix cfd/drag", error);
   const std::string file = arg[3];
 
   int iarg = 4;
   int seed_set = 0, drw_sub = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cfd/drag " + key, error);
+    if (iarg + 2 > narg) vf_lammps::missing_args(FLERR, "fix cfd/drag " + key, error);
     const std::string val = arg[iarg + 1];
     if (key == "drag") {
       law = vf::drag_laws().find(val);
@@ -56,13 +57,13 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
       torque_law = vf::torque_laws().find(val);
       if (!torque_law) error->all(FLERR, "Fix cfd/drag: {}", vf::torque_laws().unknown(val));
     } else if (key == "rho") {
-      rho_user = utils::numeric(FLERR, val, false, lmp);
+      rho_user = utils::numeric(FLERR, val.c_str(), false, lmp);
       if (rho_user <= 0.0) error->all(FLERR, "Fix cfd/drag rho must be > 0, got {}", val);
     } else if (key == "mu") {
-      mu_user = utils::numeric(FLERR, val, false, lmp);
+      mu_user = utils::numeric(FLERR, val.c_str(), false, lmp);
       if (mu_user <= 0.0) error->all(FLERR, "Fix cfd/drag mu must be > 0, got {}", val);
     } else if (key == "length") {
-      length_user = utils::numeric(FLERR, val, false, lmp);
+      length_user = utils::numeric(FLERR, val.c_str(), false, lmp);
       if (length_user <= 0.0) error->all(FLERR, "Fix cfd/drag length must be > 0, got {}", val);
     } else if (key == "outside") {
       if (val == "error") outside = OUT_ERROR;
@@ -76,13 +77,13 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
       else if (val == "no") drw_on = 0;
       else error->all(FLERR, "Fix cfd/drag dispersion must be drw or no, got {}", val);
     } else if (key == "seed") {
-      const bigint sd = utils::bnumeric(FLERR, val, false, lmp);
+      const bigint sd = utils::bnumeric(FLERR, val.c_str(), false, lmp);
       if (sd <= 0) error->all(FLERR, "Fix cfd/drag seed must be a positive integer, got {}", val);
       drw.seed = (uint64_t) sd;
       seed_set = 1;
       drw_sub = 1;
     } else if (key == "cl") {
-      drw.c_l = utils::numeric(FLERR, val, false, lmp);
+      drw.c_l = utils::numeric(FLERR, val.c_str(), false, lmp);
       if (drw.c_l <= 0.0) error->all(FLERR, "Fix cfd/drag cl must be > 0, got {}", val);
       drw_sub = 1;
     } else if (key == "lifetime") {
@@ -91,7 +92,7 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
       else error->all(FLERR, "Fix cfd/drag lifetime must be constant or random, got {}", val);
       drw_sub = 1;
     } else if (key == "crossing") {
-      drw.crossing = utils::logical(FLERR, val, false, lmp) != 0;
+      drw.crossing = vf_lammps::logical(FLERR, val, lmp) != 0;
       drw_sub = 1;
     } else {
       error->all(FLERR, "Unknown fix cfd/drag keyword {}", key);
@@ -164,7 +165,7 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
 
 FixCfdDrag::~FixCfdDrag()
 {
-  if (modify->get_fix_by_id(id)) {
+  if (vf_lammps::fix_by_id(modify, id)) {
     atom->delete_callback(id, Atom::GROW);
     if (drw_on) atom->delete_callback(id, Atom::RESTART);
   }
@@ -202,7 +203,7 @@ void FixCfdDrag::init()
   if (fiber_id == "none") {
     // beads are spheres
   } else if (!fiber_id.empty()) {
-    Fix *f = modify->get_fix_by_id(fiber_id);
+    Fix *f = vf_lammps::fix_by_id(modify, fiber_id);
     if (!f) error->all(FLERR, "Fix cfd/drag fiber fix ID {} does not exist", fiber_id);
     if (!offers_fiber(f))
       error->all(FLERR, "Fix cfd/drag fiber fix {} (style {}) does not provide the bead axes "
@@ -210,7 +211,7 @@ void FixCfdDrag::init()
                         "a fix beadrod", fiber_id, f->style);
     fibers.push_back({f, nullptr, nullptr});
   } else {
-    for (auto *f : modify->get_fix_list())
+    for (auto *f : vf_lammps::fix_list(modify))
       if (f != this && offers_fiber(f)) fibers.push_back({f, nullptr, nullptr});
   }
   if (!law_set) law = &vf::drag_laws().get(fibers.empty() ? "sphere" : "paper");

@@ -22,6 +22,7 @@
 #include "fix_wall_mesh.h"
 
 #include "atom.h"
+#include "lammps_compat.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -64,7 +65,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), skin(0.0), nmax_c(0),
     usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, "fix wall/mesh", error);
+  if (narg < 4) vf_lammps::missing_args(FLERR, "fix wall/mesh", error);
 
   int iarg = 3;
   while (iarg < narg && is_stl(arg[iarg])) files.emplace_back(arg[iarg++]);
@@ -88,7 +89,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     const std::string key = arg[iarg];
     auto need = [&](int n) {
-      if (iarg + n >= narg) utils::missing_cmd_args(FLERR, "fix wall/mesh " + key, error);
+      if (iarg + n >= narg) vf_lammps::missing_args(FLERR, "fix wall/mesh " + key, error);
     };
     if (key == "units") {
       need(1);
@@ -137,15 +138,15 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "rods") {
       need(1);
-      rods = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      rods = vf_lammps::logical(FLERR, arg[iarg + 1], lmp);
       iarg += 2;
     } else if (key == "cache") {
       need(1);
-      usecache = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      usecache = vf_lammps::logical(FLERR, arg[iarg + 1], lmp);
       iarg += 2;
     } else if (key == "check") {
       need(1);
-      startcheck = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      startcheck = vf_lammps::logical(FLERR, arg[iarg + 1], lmp);
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown fix wall/mesh keyword {}", key);
@@ -217,7 +218,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
 
 FixWallMesh::~FixWallMesh()
 {
-  if (modify->get_fix_by_id(id)) {
+  if (vf_lammps::fix_by_id(modify, id)) {
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
   }
@@ -754,7 +755,7 @@ void FixWallMesh::rod_contacts()
   };
   // first, whether any rod can reach a rod edge in this step at all (rod_far): if none can,
   // the passes below would find no touch
-  comm->forward_comm(this);
+  vf_lammps::forward_comm(comm, this);
   rodlist.clear();    // the rods this rank handles: bead i, bead j, bond slot m, colour, near
   int near = 0;
   for (int i = 0; i < nlocal; i++) {
@@ -781,7 +782,7 @@ void FixWallMesh::rod_contacts()
       if (comm->nprocs > 1) MPI_Allreduce(&nmoved, &any, 1, MPI_INT, MPI_MAX, world);
       if (any == 0) break;
     }
-    if (pass > 0) comm->forward_comm(this);    // pass 0: the ghosts are current from above
+    if (pass > 0) vf_lammps::forward_comm(comm, this);    // pass 0: the ghosts are current from above
     const int nall = nlocal + atom->nghost;
     if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
     for (const auto &rod : rodlist) {
@@ -794,7 +795,7 @@ void FixWallMesh::rod_contacts()
       if (!moved && !rod[4]) continue;
       rod_one(i, j, rod[2]);
     }
-    comm->reverse_comm(this);
+    vf_lammps::reverse_comm(comm, this);
     for (int i = 0; i < nlocal; i++) {
       double *db = dbuf[i];
       if (db[DCOUNT] == 0.0) continue;
@@ -1227,7 +1228,7 @@ void FixWallMesh::rod_forces(int setup)
     legtau[i] = rodmoved[i] = 0.0;
     vf::copy3(x[i], xleg[i]);
   }
-  comm->forward_comm(this);
+  vf_lammps::forward_comm(comm, this);
   const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < NDBUF; k++) dbuf[i][k] = 0.0;
@@ -1349,7 +1350,7 @@ void FixWallMesh::rod_forces(int setup)
     for (int k = 0; k < RSLOTS; k++)
       if (!seen[k]) rodstate[i][k * NRS + RPART] = rodstate[i][k * NRS + RVIMP] = 0.0;
   }
-  comm->reverse_comm(this);
+  vf_lammps::reverse_comm(comm, this);
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < 3; k++) {
       atom->f[i][k] += dbuf[i][DPX + k];

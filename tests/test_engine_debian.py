@@ -1,0 +1,117 @@
+"""The validation cases on Debian's LAMMPS 20220106 (``vortexfiber-lmp``: ``atom_style hybrid bond
+sphere``, bead orientations carried by fix beadrod, ``fix nve/sphere``) against the PyPI build
+(``atom_style bpm/sphere``, ``fix nve/bpm/sphere``), each on 1 and 2 ranks: every number a case
+reports agrees to 1e-8 relative (docs/engines.md). Skipped only when Debian's LAMMPS is not
+installed; installed but without a built ``vortexfiber-lmp`` the tests fail and say how to build it."""
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from vortexfiber import analytic, geometry, run
+from conftest import REPO, dump_rows
+
+DEBIAN_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/liblammps.so.0")
+TOL = 1e-8
+SCRIPTS = REPO / "input_scripts"
+
+pytestmark = pytest.mark.skipif(
+    not DEBIAN_LIB.is_file(),
+    reason="Debian's LAMMPS is not installed (apt-get install lammps liblammps-dev libfmt-dev)")
+
+
+def _final(path: pathlib.Path) -> np.ndarray:
+    """Rows of a write_dump file sorted by atom ID: id x y z vx vy vz wx wy wz."""
+    return dump_rows(path)
+
+
+def _trace(path: pathlib.Path) -> np.ndarray:
+    return np.loadtxt(path, comments="#")
+
+
+def cantilever(alpha: float):
+    def case(tmp: pathlib.Path, beads: str) -> dict:
+        return {"script": "in.cantilever_tip",
+                "vars": {"alpha": alpha, "steps": 20000, "dump": tmp / "final.dump"},
+                "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:]}}
+    return case
+
+
+def vibration(mode: str):
+    col = 1 if mode == "bending" else 2
+
+    def case(tmp: pathlib.Path, beads: str) -> dict:
+        def read():
+            tr = _trace(tmp / "trace.txt")
+            return {"trace": tr[:, col], "period": analytic.zero_crossing_period(tr[:, 0], tr[:, col])}
+        return {"script": "in.cantilever_vibration",
+                "vars": {"mode": mode, "out": tmp / "trace.txt",
+                         **({"steps": 60000, "every": 50} if mode == "bending" else {})},
+                "read": read}
+    return case
+
+
+def bead_plate(vt: float, nbeads: int):
+    def case(tmp: pathlib.Path, beads: str) -> dict:
+        plate = geometry.write_plate(tmp / "plate.stl")
+        return {"script": "in.bead_plate",
+                "vars": {"plate": plate, "vt": vt, "nbeads": nbeads, "out": tmp / "final.dump"},
+                "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:]}}
+    return case
+
+
+def fiber_plate(tmp: pathlib.Path, beads: str) -> dict:
+    plate = geometry.write_plate(tmp / "plate.stl")
+    return {"script": "in.fiber_plate",
+            "vars": {"plate": plate, "dump": tmp / "final.dump", "tallies": tmp / "tallies",
+                     "contacts": tmp / "contacts"},
+            "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:10],
+                             "tallies": np.loadtxt(tmp / "tallies")}}
+
+
+CASES = {
+    "cantilever_small": cantilever(0.03),
+    "cantilever_elastica": cantilever(2.0),
+    "bending_frequency": vibration("bending"),
+    "torsion_frequency": vibration("torsion"),
+    "impact_normal": bead_plate(0.0, 1),
+    "impact_oblique": bead_plate(5.0, 4),
+    "fiber_impact": fiber_plate,
+}
+
+_results: dict = {}
+
+
+def _run(name: str, engine: str, nprocs: int, tmp_factory) -> dict:
+    key = (name, engine, nprocs)
+    if key not in _results:
+        tmp = tmp_factory.mktemp(f"{name}_{engine}_{nprocs}")
+        beads = "hybrid" if engine == "debian" else "bpm"
+        case = CASES[name](tmp, beads)
+        run.run_script(SCRIPTS / case["script"], {"repo": REPO, "vf_beads": beads, **case["vars"]},
+                       nprocs=nprocs, cwd=tmp, log=str(tmp / "log.lammps"), engine=engine, timeout=600)
+        _results[key] = case["read"]()
+    return _results[key]
+
+
+def _rel(a, b) -> float:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert a.shape == b.shape
+    return float(np.abs(a - b).max() / np.abs(b).max())
+
+
+@pytest.fixture(scope="module")
+def launcher():
+    return run.debian_launcher()     # fails with how to build it
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("name", list(CASES))
+def test_debian_agrees_with_pypi(launcher, tmp_path_factory, name, nprocs):
+    ref = _run(name, "pypi", nprocs, tmp_path_factory)
+    got = _run(name, "debian", nprocs, tmp_path_factory)
+    assert ref.keys() == got.keys()
+    for k in ref:
+        assert _rel(got[k], ref[k]) <= TOL, (name, nprocs, k, _rel(got[k], ref[k]))
