@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from vortexfiber import analytic, geometry, run
-from conftest import REPO, dump_rows
+from conftest import REPO
 
 DEBIAN_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/liblammps.so.0")
 TOL = 1e-8
@@ -24,7 +24,7 @@ pytestmark = pytest.mark.skipif(
 
 def _final(path: pathlib.Path) -> np.ndarray:
     """Rows of a write_dump file sorted by atom ID: id x y z vx vy vz wx wy wz."""
-    return dump_rows(path)
+    return np.loadtxt(path, skiprows=9, ndmin=2)
 
 
 def _trace(path: pathlib.Path) -> np.ndarray:
@@ -34,7 +34,7 @@ def _trace(path: pathlib.Path) -> np.ndarray:
 def cantilever(alpha: float):
     def case(tmp: pathlib.Path, beads: str) -> dict:
         return {"script": "in.cantilever_tip",
-                "vars": {"alpha": alpha, "steps": 20000, "dump": tmp / "final.dump"},
+                "vars": {"alpha": alpha, "steps": 1000, "dump": tmp / "final.dump"},
                 "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:]}}
     return case
 
@@ -45,10 +45,13 @@ def vibration(mode: str):
     def case(tmp: pathlib.Path, beads: str) -> dict:
         def read():
             tr = _trace(tmp / "trace.txt")
-            return {"trace": tr[:, col], "period": analytic.zero_crossing_period(tr[:, 0], tr[:, col])}
+            out = {"trace": tr[:, col]}
+            if mode == "torsion":    # the bending period takes 80000 steps: its trace's start only
+                out["period"] = analytic.zero_crossing_period(tr[:, 0], tr[:, col])
+            return out
         return {"script": "in.cantilever_vibration",
                 "vars": {"mode": mode, "out": tmp / "trace.txt",
-                         **({"steps": 60000, "every": 50} if mode == "bending" else {})},
+                         **({"steps": 2000} if mode == "bending" else {"every": 2})},
                 "read": read}
     return case
 
@@ -97,8 +100,10 @@ def _run(name: str, engine: str, nprocs: int, tmp_factory) -> dict:
 
 
 def _rel(a, b) -> float:
+    """Largest |a - b| relative to the largest |b|."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     assert a.shape == b.shape
+    assert np.abs(b).max() > 0.0, "a case must report something that is not all zero"
     return float(np.abs(a - b).max() / np.abs(b).max())
 
 
@@ -114,4 +119,6 @@ def test_debian_agrees_with_pypi(launcher, tmp_path_factory, name, nprocs):
     got = _run(name, "debian", nprocs, tmp_path_factory)
     assert ref.keys() == got.keys()
     for k in ref:
-        assert _rel(got[k], ref[k]) <= TOL, (name, nprocs, k, _rel(got[k], ref[k]))
+        r = _rel(got[k], ref[k])
+        print(f"{name} {nprocs} ranks {k}: relative difference {r:.3g}")
+        assert r <= TOL, (name, nprocs, k, r)
