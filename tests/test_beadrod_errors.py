@@ -47,7 +47,8 @@ def test_atoms_without_radius(lmp, tmp_path):
                     "-1 1 zlo zhi\n\nMasses\n\n1 1.0\n\nAtoms # bond\n\n1 1 1 0 0 0\n2 1 1 0.1 0 0\n\n"
                     "Bonds\n\n1 1 1 2\n")
     _base(lmp, data, style="bond")
-    assert "needs per-atom radius, rmass, omega, torque and quat" in _error(lmp, "fix br all beadrod 8e9 nu 0")
+    assert ("needs per-atom radius, rmass, omega and torque: use atom_style bpm/sphere, or hybrid bond "
+            "sphere") in _error(lmp, "fix br all beadrod 8e9 nu 0")
 
 
 def test_atoms_without_bonds(lmp, tmp_path):

@@ -65,3 +65,15 @@ def test_data_file_gives_lammps_bead_masses(lmp, tmp_path):
     np.testing.assert_allclose(rmass, np.concatenate([f.masses for f in fibers]), rtol=1e-12)
     assert list(mol) == [1] * 11 + [2] * 13
     assert lmp.get_natoms() == 24 and lmp.extract_global("nbonds") == 22
+
+
+def test_write_data_hybrid_columns_and_bad_style(tmp_path):
+    f = fiber.straight(1e-4, n_rods=2)
+    bpm = fiber.write_data(tmp_path / "a.data", f).read_text().splitlines()
+    hyb = fiber.write_data(tmp_path / "b.data", f, atom_style="hybrid bond sphere").read_text().splitlines()
+    rows = lambda lines, head: [l.split() for l in lines[lines.index(head) + 2:][:3]]
+    for b, h in zip(rows(bpm, "Atoms # bpm/sphere"), rows(hyb, "Atoms # hybrid")):
+        i, mol, typ, d, rho, x, y, z = b
+        assert h == [i, typ, x, y, z, mol, d, rho]
+    with pytest.raises(ValueError, match="atom_style must be one of bpm/sphere, hybrid bond sphere, got 'sphere'"):
+        fiber.write_data(tmp_path / "c.data", f, atom_style="sphere")
