@@ -127,7 +127,7 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   if (have_nu) shear = youngs / (2.0 * (1.0 + nu));
 
   if (atom->molecular != Atom::MOLECULAR)
-    error->all(FLERR, "Fix beadrod needs bonds: use atom_style bpm/sphere");
+    error->all(FLERR, "Fix beadrod needs bonds: use atom_style bpm/sphere or hybrid bond sphere");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix beadrod needs per-atom radius, rmass, omega and torque: use atom_style "
                       "bpm/sphere, or hybrid bond sphere");
