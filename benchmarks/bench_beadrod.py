@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from vortexfiber import fiber, run
+from vortexfiber.materials import COTTON
 
-E, NU, D, RHO, ROD = 8e9, 0.0, 20e-6, 1540.0, 1e-4
+E, NU, D, RHO, ROD = COTTON.youngs, COTTON.poisson, COTTON.diameter, COTTON.density, 1e-4
 
 
 def make_scene(model: str, data: Path, dt: float):

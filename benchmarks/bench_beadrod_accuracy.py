@@ -18,10 +18,12 @@ from pathlib import Path
 
 import numpy as np
 
-from vortexfiber import analytic, fiber, run
+from vortexfiber import fiber, run
+from vortexfiber.materials import COTTON
+from vortexfiber.reference import beam
 
-E, D, RHO, L = 8e9, 20e-6, 1540.0, 1e-3
-EI = E * analytic.second_moment(D)
+E, D, RHO, L = COTTON.youngs, COTTON.diameter, COTTON.density, 1e-3
+EI = E * beam.second_moment(D)
 TMP = Path(tempfile.mkdtemp())
 
 
@@ -55,7 +57,7 @@ def stable_dt(n_rods: int, length: float = L) -> float:
 
 
 def omega1(length: float) -> float:
-    return 2 * math.pi * analytic.bending_frequency(length, E, D, RHO)
+    return 2 * math.pi * beam.bending_frequency(length, E, D, RHO)
 
 
 def relaxed(n_rods: int, alpha: float, dt_fraction: float = 0.8, fix_extra: str = "", dt=None,
@@ -91,12 +93,12 @@ def bending_frequency(n_rods: int, dt: float, fix_extra: str = "", length: float
         y.append(tip_of(lmp)[1])
     cost = time.perf_counter() - t0
     lmp.close()
-    return 1.0 / analytic.zero_crossing_period(np.array(t), np.array(y)), steps, cost
+    return 1.0 / beam.zero_crossing_period(np.array(t), np.array(y)), steps, cost
 
 
 def main() -> None:
-    w_small = analytic.cantilever_tip_deflection(0.03 * EI / L**2, L, E, D)
-    x_big, d_big, _ = analytic.elastica_tip(2.0)
+    w_small = beam.cantilever_tip_deflection(0.03 * EI / L**2, L, E, D)
+    x_big, d_big, _ = beam.elastica_tip(2.0)
     print("### Cantilever with a tip load against rod count (1 mm cotton fiber, D = 20 um)\n")
     print("Small deflection: P L^2/(E I) = 0.03, reference w = P L^3/(3 E I). Large deflection: "
           "P L^2/(E I) = 2, reference the elastica (elliptic integrals, Bisshopp & Drucker), "
@@ -124,7 +126,7 @@ def main() -> None:
     seed_l, seed_n = 10.5e-3, 105  # the seed's fiber in 0.1 mm rods
     f1s = omega1(seed_l) / (2 * math.pi)
     dts = stable_dt(seed_n, seed_l)
-    xs, ds, _ = analytic.elastica_tip(2.0)
+    xs, ds, _ = beam.elastica_tip(2.0)
     print("\n### Stiffness scaling trade: the seed's fiber (10.5 mm, 105 rods of 0.1 mm) as a cantilever\n")
     print(f"`dtcheck auto` softens the axial rods (and the torsion/bead-alignment springs) so that the "
           f"requested step is 90 % of the stable one. Unscaled stable step {dts:.3g} s; beam "

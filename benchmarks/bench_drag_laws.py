@@ -28,10 +28,11 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from vortexfiber import fiber, field, run, styles
+from vortexfiber.materials import COTTON
 
 LAWS = tuple(styles()["drag"])  # every registered law (docs/extending.md)
 TORQUES = tuple(styles()["torque"])
-E, D, RHO_F, ROD, L_FIBER = 8e9, 20e-6, 1540.0, 1e-4, 10.5e-3
+E, D, RHO_F, ROD, L_FIBER = COTTON.youngs, COTTON.diameter, COTTON.density, 1e-4, 10.5e-3
 RHO, MU = field.AIR_DENSITY, field.AIR_VISCOSITY
 EULER_GAMMA = 0.5772156649015329
 SPIN = 1.0e3  # rad/s, bead spin of the torque table

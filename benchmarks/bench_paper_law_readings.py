@@ -37,8 +37,9 @@ import tempfile
 import numpy as np
 
 from vortexfiber import fiber, field, run
+from vortexfiber.materials import COTTON
 
-RHO, MU, D, ROD = 1.2, 1.8e-5, 20e-6, 1e-4
+RHO, MU, D, ROD = 1.2, 1.8e-5, COTTON.diameter, 1e-4
 L_FIBER = 525 * D
 EULER_GAMMA = 0.5772156649015329
 LAWS = ("paper", "stokes", "stokes/rft", "cotton")

@@ -23,6 +23,7 @@ import time
 import numpy as np
 
 from vortexfiber import run
+from vortexfiber.materials import COTTON
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
@@ -40,7 +41,7 @@ def loop_time(n: int, steps: int, wall: bool, seed: int = 1) -> float:
         y = -0.9e-3 + 1.2e-3 * rng.random(n)
         x = np.column_stack([r * np.cos(a), y, r * np.sin(a)])
         lmp.create_atoms(n, None, [1] * n, x.ravel().tolist())
-        lmp.command("set group all diameter 20e-6 density 1540")
+        lmp.command(f"set group all diameter {COTTON.diameter:g} density {COTTON.density:g}")
         v = rng.normal(size=(n, 3))
         v *= 30.0 / np.linalg.norm(v, axis=1, keepdims=True)
         vv = lmp.numpy.extract_atom("v")
@@ -65,7 +66,7 @@ def fiber_loop_time(nfib: int, steps: int, wall: str, folder: pathlib.Path, spee
     nrod, lrod = 10, 1e-4
     data = folder / f"fibers{nfib}_{speed:g}.data"
     if not data.exists():
-        rho = 1540.0 * 1.5 * lrod / 20e-6      # a bead carries one rod: rho A l / (pi D^3 / 6)
+        rho = COTTON.density * 1.5 * lrod / COTTON.diameter      # a bead carries one rod: rho A l / (pi D^3 / 6)
         atoms, bonds, vel = [], [], []
         for f in range(nfib):
             r = 1.4e-3 * np.sqrt(rng.random())
@@ -77,7 +78,7 @@ def fiber_loop_time(nfib: int, steps: int, wall: str, folder: pathlib.Path, spee
             v *= speed / np.linalg.norm(v)
             for k in range(nrod + 1):
                 p = c + (k - nrod / 2) * lrod * t
-                atoms.append(f"{len(atoms) + 1} {f + 1} 1 20e-6 {rho} {p[0]} {p[1]} {p[2]}")
+                atoms.append(f"{len(atoms) + 1} {f + 1} 1 {COTTON.diameter:g} {rho} {p[0]} {p[1]} {p[2]}")
                 vel.append(f"{len(vel) + 1} {v[0]} {v[1]} {v[2]} 0 0 0")
                 if k:
                     bonds.append(f"{len(bonds) + 1} 1 {len(atoms) - 1} {len(atoms)}")

@@ -15,17 +15,20 @@ import sys
 import tempfile
 
 
-from vortexfiber import analytic, fiber, field, run
+from vortexfiber import fiber, field, run
+from vortexfiber.materials import COTTON
+from vortexfiber.reference import beam
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 SCRIPT = REPO / "input_scripts" / "in.cantilever_channel"
-H, U_M, L, D, E, MU, RHO_F = 15e-3, 0.68, 5e-3, 20e-6, 8e9, 1.7894e-5, 1540.0
+H, U_M, L, MU = 15e-3, 0.68, 5e-3, 1.7894e-5
+D, E, RHO_F = COTTON.diameter, COTTON.youngs, COTTON.density
 SEED_TABLE2 = {20: 29.4, 30: 25.8, 40: 25.6, 50: 24.4, 60: 25.1}
 
 
 def analytic_deflection() -> float:
     """The seed's case (docs/validation.md, known answer 1): 24.8 um."""
-    return analytic.channel_cantilever_deflection(U_M, H, L, E, D, MU)
+    return beam.channel_cantilever_deflection(U_M, H, L, E, D, MU)
 
 
 def make_case(workdir: pathlib.Path, n_rods: int, grid_spacing=(2.5e-4, 2.5e-4, 2.5e-5)):
@@ -46,7 +49,7 @@ def deflection(n_rods: int, workdir: pathlib.Path, nprocs: int = 1, periods: flo
     ``periods`` / omega_1 (the static deflection is then reached to ~1e-4)."""
     data, grid, rod = make_case(workdir, n_rods)
     m = RHO_F * math.pi * D**2 / 4 * rod   # an interior bead
-    w1 = 2 * math.pi * analytic.bending_frequency(L, E, D, RHO_F)
+    w1 = 2 * math.pi * beam.bending_frequency(L, E, D, RHO_F)
     gamma = 2.0 * w1 * m
     dt = min(1e-7, 0.2e-6 * (rod / 1e-4) ** 2)
     nsteps = int(math.ceil(periods / w1 / dt))

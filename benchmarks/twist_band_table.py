@@ -16,8 +16,9 @@ import sys
 import numpy as np
 
 from vortexfiber import analysis
+from vortexfiber.materials import COTTON
 
-D = 20e-6                                         # fiber diameter (m): the default floor
+D = COTTON.diameter                               # fiber diameter (m): the default floor
 RELATIVE = (0.05, 0.10, 0.15, 0.20)               # fractions of max |z|, floor one diameter
 ABSOLUTE = (20e-6, 0.1e-3, 0.25e-3, 0.55e-3, 1.0e-3)   # m: 1 diameter ... bore radius ... 1 mm
 

@@ -7,10 +7,11 @@ import pathlib
 import numpy as np
 
 from vortexfiber import fiber as vf_fiber
+from vortexfiber.materials import COTTON
 
-E_COTTON = 8e9
-RHO_COTTON = 1540.0
-D_FIBER = 20e-6
+E_COTTON = COTTON.youngs
+RHO_COTTON = COTTON.density
+D_FIBER = COTTON.diameter
 
 
 def axial_dt(rod: float, youngs: float = E_COTTON, density: float = RHO_COTTON) -> float:

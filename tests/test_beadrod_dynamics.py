@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from vortexfiber import analytic, fiber
+from vortexfiber import fiber
+from vortexfiber.reference import beam
 from beadrod_scene import D_FIBER, E_COTTON, RHO_COTTON, axial_dt, quat_from_axis_angle, quat_mul, setup, trace
 from conftest import by_id, set_by_id
 
@@ -21,10 +22,10 @@ def test_first_bending_frequency(lmp, tmp_path):
     s = np.clip(x[:, 0], 0.0, None)
     x[:, 1] = 0.01 * LENGTH * s**2 * (3 * LENGTH - s) / (2 * LENGTH**3)
     set_by_id(lmp, "x", x)
-    f1 = analytic.bending_frequency(LENGTH, E_COTTON, D_FIBER, RHO_COTTON)
+    f1 = beam.bending_frequency(LENGTH, E_COTTON, D_FIBER, RHO_COTTON)
     steps = int(3.2 / f1 / lmp.extract_global("dt"))
     t, y = trace(lmp, steps, 20, lambda l: by_id(l, "x")[-1, 1])
-    f = 1.0 / analytic.zero_crossing_period(t, y)
+    f = 1.0 / beam.zero_crossing_period(t, y)
     assert f == pytest.approx(f1, rel=0.02)
 
 
@@ -39,15 +40,15 @@ def test_first_torsion_frequency(lmp, tmp_path):
     w[:, 0] = 100.0 * np.sin(0.5 * math.pi * np.clip(x[:, 0], 0, None) / LENGTH)  # first mode
     w[:2] = 0.0
     set_by_id(lmp, "omega", w)
-    ft = analytic.torsion_frequency(LENGTH, E_COTTON / 2, RHO_COTTON, sphere_inertia=True)
+    ft = beam.torsion_frequency(LENGTH, E_COTTON / 2, RHO_COTTON, sphere_inertia=True)
     steps = int(4.2 / ft / lmp.extract_global("dt"))
     t, wx = trace(lmp, steps, 2, lambda l: by_id(l, "omega")[-1, 0])
-    f = 1.0 / analytic.zero_crossing_period(t, wx)
+    f = 1.0 / beam.zero_crossing_period(t, wx)
     assert f == pytest.approx(ft, rel=0.03)
     # torsion springs are per rod, so the torsional clamp is the second held bead, half a rod
     # past the bending clamp: with that length the chain matches to the lumping error
     rod = fib.rod_lengths[0]
-    ft_chain = analytic.torsion_frequency(LENGTH - rod / 2, E_COTTON / 2, RHO_COTTON)
+    ft_chain = beam.torsion_frequency(LENGTH - rod / 2, E_COTTON / 2, RHO_COTTON)
     assert f == pytest.approx(ft_chain, rel=0.003)
 
 

@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from vortexfiber import analytic, fiber
+from vortexfiber import fiber
+from vortexfiber.reference import beam
 from beadrod_scene import D_FIBER, E_COTTON, RHO_COTTON, axial_dt, setup
 from conftest import by_id
 
@@ -18,8 +19,8 @@ def relaxed_tip(lmp, tmp_path, n_rods: int, alpha: float, duration: float = 300e
     fib = fiber.cantilever(LENGTH, n_rods)
     rod = fib.rod_lengths[0]
     dt = 0.75 * axial_dt(rod)
-    load = alpha * E_COTTON * analytic.second_moment(D_FIBER) / LENGTH**2
-    omega1 = 2 * math.pi * analytic.bending_frequency(LENGTH, E_COTTON, D_FIBER, RHO_COTTON)
+    load = alpha * E_COTTON * beam.second_moment(D_FIBER) / LENGTH**2
+    omega1 = 2 * math.pi * beam.bending_frequency(LENGTH, E_COTTON, D_FIBER, RHO_COTTON)
     gamma = 2.0 * omega1 * fib.masses[1]
     setup(lmp, fib, tmp_path, pin=(1, 2), dt=dt, extra=f"""
         group tip id {n_rods + 1}
@@ -31,19 +32,19 @@ def relaxed_tip(lmp, tmp_path, n_rods: int, alpha: float, duration: float = 300e
 
 def test_elastica_elliptic_matches_ode():
     for alpha in (0.01, 1.0, 2.0, 5.0):
-        x, d, _ = analytic.elastica_tip(alpha)
-        xo, do = analytic.elastica_tip_ode(alpha)
+        x, d, _ = beam.elastica_tip(alpha)
+        xo, do = beam.elastica_tip_ode(alpha)
         assert x == pytest.approx(xo, rel=1e-8) and d == pytest.approx(do, rel=1e-8)
     # small loads: the linear beam, delta/L = alpha/3; published alpha = 1 value 0.3017
-    assert analytic.elastica_tip(1e-3)[1] == pytest.approx(1e-3 / 3, rel=1e-4)
-    assert analytic.elastica_tip(1.0)[1] == pytest.approx(0.3017, abs=1e-4)
+    assert beam.elastica_tip(1e-3)[1] == pytest.approx(1e-3 / 3, rel=1e-4)
+    assert beam.elastica_tip(1.0)[1] == pytest.approx(0.3017, abs=1e-4)
 
 
 def test_small_deflection_50_rods(lmp, tmp_path):
     alpha = 0.03
     tip = relaxed_tip(lmp, tmp_path, 50, alpha)
-    load = alpha * E_COTTON * analytic.second_moment(D_FIBER) / LENGTH**2
-    w = analytic.cantilever_tip_deflection(load, LENGTH, E_COTTON, D_FIBER)
+    load = alpha * E_COTTON * beam.second_moment(D_FIBER) / LENGTH**2
+    w = beam.cantilever_tip_deflection(load, LENGTH, E_COTTON, D_FIBER)
     assert abs(tip[1] / w - 1) < 0.01
     assert tip[0] == pytest.approx(LENGTH, rel=1e-3)
 
@@ -51,7 +52,7 @@ def test_small_deflection_50_rods(lmp, tmp_path):
 def test_large_deflection_elastica(lmp, tmp_path):
     alpha = 2.0  # tip deflection 49 % of L
     tip = relaxed_tip(lmp, tmp_path, 40, alpha, duration=400e-6)
-    x, d, _ = analytic.elastica_tip(alpha)
+    x, d, _ = beam.elastica_tip(alpha)
     assert d > 0.3
     err = math.hypot(tip[0] / LENGTH - x, tip[1] / LENGTH - d) / math.hypot(x, d)
     assert err < 0.02, (tip / LENGTH, x, d)
@@ -65,5 +66,5 @@ def test_input_script_cantilever_tip(tmp_path):
     out = run.run_script(REPO / "input_scripts" / "in.cantilever_tip", {"repo": REPO}, cwd=tmp_path,
                          log=None).stdout
     line = next(l for l in out.splitlines() if l.startswith("tip deflection"))
-    w, beam = float(line.split()[2]), float(line.split()[6])
-    assert abs(w / beam - 1) < 0.01
+    w, w_beam = float(line.split()[2]), float(line.split()[6])
+    assert abs(w / w_beam - 1) < 0.01

@@ -6,15 +6,16 @@ import pytest
 
 from conftest import by_id
 from vortexfiber import fiber
+from vortexfiber.materials import COTTON
 
 
 def test_seed_fiber_mass():
     f = fiber.straight(10.5e-3, rod_length=1e-4)
     assert f.n_rods == 105 and len(f.points) == 106
-    assert f.masses.sum() == pytest.approx(1540 * math.pi / 4 * (20e-6) ** 2 * 10.5e-3, rel=1e-12)
+    assert f.masses.sum() == pytest.approx(COTTON.density * math.pi / 4 * COTTON.diameter ** 2 * 10.5e-3, rel=1e-12)
     assert f.masses.sum() == pytest.approx(5.08e-9, rel=1e-3)  # seed: 5.08 ug
     assert f.masses[0] == pytest.approx(0.5 * f.masses[1])
-    np.testing.assert_allclose(f.inertias, f.masses * (20e-6) ** 2 / 10)
+    np.testing.assert_allclose(f.inertias, f.masses * COTTON.diameter ** 2 / 10)
 
 
 def test_polyline_resamples_equal_rods():

@@ -11,6 +11,7 @@ import pytest
 
 from test_analysis import helix_run, write_dump
 from vortexfiber import analysis, fiber, scene, sweep
+from vortexfiber.materials import COTTON
 
 MM = 1e-3
 AMPS = np.array([2.0, 1.5, 1.0, 0.3, 0.3]) * MM     # one sine period each, then rest on the axis
@@ -96,7 +97,7 @@ def test_bore_entry_time():
 def test_wrap_angle_of_the_literature(tmp_path):
     """tan(alpha) = 2 pi r_y / p with p the yarn delivered per wrap; on the default 20 tex yarn."""
     r_y = analysis.yarn_radius_from_count(20.0)
-    assert math.pi * r_y ** 2 * 0.55 * 1540.0 == pytest.approx(20e-6, rel=1e-12)      # kg/m
+    assert math.pi * r_y ** 2 * 0.55 * COTTON.density == pytest.approx(20e-6, rel=1e-12)      # kg/m
     assert r_y == pytest.approx(86.7e-6, rel=2e-3) and analysis.YARN_RADIUS == r_y
     R, w, c = 1.5 * MM, 2 * math.pi / 1.5e-4, -2.0      # the end sinks at 2 m/s relative to the nozzle
     u, t, end, vend, T = helix_run(tmp_path, R, w, c, periods=3.3)

@@ -11,9 +11,10 @@ import pytest
 
 from vortexfiber import analysis, geometry, scene
 from vortexfiber.field import read_vtk
+from vortexfiber.materials import COTTON
 
 MM = 1e-3
-L_SEED, D_SEED, RHO_SEED = 10.5e-3, 20e-6, 1540.0
+L_SEED, D_SEED, RHO_SEED = 10.5e-3, COTTON.diameter, COTTON.density
 
 
 def read_data_atoms(path):

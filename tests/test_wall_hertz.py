@@ -15,18 +15,18 @@ import re
 import numpy as np
 import pytest
 
-from vortexfiber import contact, run
+from vortexfiber import run
+from vortexfiber.reference import impact
 from vortexfiber.geometry import plate, write_plate
 from vortexfiber.stl import write_stl
 from conftest import REPO, dump_rows
-from wallscene import R_BEAD, bead_scene, state
+from wallscene import M_SPHERE, R_BEAD, bead_scene, state
 
-M_SPHERE = 4 / 3 * math.pi * R_BEAD**3 * 1540.0
 STEPS = 20      # steps per contact the fix asks for
 
 
-def contact_time(V, m=M_SPHERE, R=R_BEAD):
-    return 2.87 * (m**2 / (R * contact.equivalent_modulus()**2 * V)) ** 0.2
+def contact_time(V):
+    return impact.hertz_contact_time(V, M_SPHERE, R_BEAD)
 
 
 def needed_step(message):
@@ -65,7 +65,7 @@ def test_step_check_threshold(lmp, tmp_path, N, ok):
     if ok:
         lmp.command(f"run {n + 3 * STEPS}")
         x, v, w = state(lmp)
-        assert v[2] / V == pytest.approx(contact.restitution(V, contact.yield_velocity_sphere()), rel=0.01)
+        assert v[2] / V == pytest.approx(impact.restitution(V, impact.yield_velocity_sphere()), rel=0.01)
     else:
         with pytest.raises(Exception, match="needs 20 steps per contact"):
             lmp.command(f"run {n + 3 * STEPS}")
@@ -106,7 +106,7 @@ def test_bead_plate_script(tmp_path):
     run.run_script(script, {"plate": plate_file, "model": "hertz", "V": 20, "out": out}, cwd=tmp_path,
                    log=str(tmp_path / "log"))
     row = dump_rows(out)
-    e = contact.restitution(20.0, contact.yield_velocity_sphere())
+    e = impact.restitution(20.0, impact.yield_velocity_sphere())
     assert row[6] == pytest.approx(e * 20.0, rel=0.01)      # 15.14 m/s up (gravity: < 1e-5)
     assert row[5] == pytest.approx(0.0, abs=1e-6) and row[4] == pytest.approx(0.5 * 5 / 7, rel=0.01)
     log = (tmp_path / "log").read_text()
@@ -142,8 +142,8 @@ def test_sliding_impact_matches_impulse_theory(lmp, tmp_path, V):
     n = plate_drop(lmp, tmp_path, V, contact_time(V) / 100, vt=vt, fixargs=f"friction {f}")
     lmp.command(f"run {n + 300}")
     x, v, w = state(lmp)
-    e = contact.restitution(V, contact.yield_velocity_sphere())
-    assert math.atan(vt / V) > contact.critical_angle(e, f)
+    e = impact.restitution(V, impact.yield_velocity_sphere())
+    assert math.atan(vt / V) > impact.critical_angle(e, f)
     # Coulomb all through the contact: the tangential impulse is f times the normal one
     assert (vt - v[0]) / (v[2] + V) == pytest.approx(f, rel=1e-6)
     dvt = f * (1 + e) * V
@@ -160,7 +160,7 @@ def test_impact_too_fast_for_the_soft_shell_warns(tmp_path):
     impulse then adds a second restitution (e = 0.24 instead of 0.291, and two impacts counted
     before). The fix warns and names a core that fits; with it the rebound is e_n."""
     V = 1000.0
-    e = contact.restitution(V, contact.yield_velocity_sphere())
+    e = impact.restitution(V, impact.yield_velocity_sphere())
     for core, warned in (("0.5", True), ("0.42", False)):
         log = tmp_path / f"log.{core}"
         lmp = run.lammps(log=str(log))

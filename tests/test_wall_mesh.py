@@ -1,6 +1,6 @@
 """fix wall/mesh: restitution, oblique impacts, tunnelling, faceted walls, errors.
 
-Known answers: docs/fix_wall_mesh.md and docs/validation.md (vortexfiber.contact gives the same formulas; their
+Known answers: docs/fix_wall_mesh.md and docs/validation.md (vortexfiber.reference.impact gives the same formulas; their
 constants are checked against the numbers quoted from seed Table 1 first).
 """
 from __future__ import annotations
@@ -10,27 +10,27 @@ import math
 import numpy as np
 import pytest
 
-from vortexfiber import contact, run
+from vortexfiber import run
+from vortexfiber.materials import COTTON
+from vortexfiber.reference import impact
 from vortexfiber.stl import write_stl
 from vortexfiber.geometry import plate
-from wallscene import R_BEAD, bead_scene, box, cylinder, kinetic, state
-
-M_SPHERE = 4 / 3 * math.pi * R_BEAD**3 * 1540.0
+from wallscene import M_SPHERE, R_BEAD, bead_scene, box, cylinder, kinetic, state
 
 
 def test_material_constants_of_table1():
-    assert contact.equivalent_modulus() == pytest.approx(7.81e9, rel=2e-3)
-    vy = contact.yield_velocity_sphere()
+    assert impact.equivalent_modulus() == pytest.approx(7.81e9, rel=2e-3)
+    vy = impact.yield_velocity_sphere()
     assert vy == pytest.approx(3.6, abs=0.05)
     # the mass form with a solid sphere's mass agrees with the sphere form (1.5605 vs 1.56)
-    assert contact.yield_velocity_mass(R_BEAD, M_SPHERE) == pytest.approx(vy, rel=1e-3)
-    assert contact.restitution(vy, vy) == 1.0
-    assert contact.restitution(vy * 1.000001, vy) == pytest.approx(1.0, abs=1e-5)
+    assert impact.yield_velocity_mass(R_BEAD, M_SPHERE) == pytest.approx(vy, rel=1e-3)
+    assert impact.restitution(vy, vy) == 1.0
+    assert impact.restitution(vy * 1.000001, vy) == pytest.approx(1.0, abs=1e-5)
     big = 1e7
-    assert contact.restitution(big, vy) == pytest.approx(1.185 * (vy / big) ** 0.25, rel=2e-3)
+    assert impact.restitution(big, vy) == pytest.approx(1.185 * (vy / big) ** 0.25, rel=2e-3)
 
 
-def drop(lmp, tmp_path, V, fixargs="", density=1540.0, dt=None, ascii=False, tangential=0.0, w0=(0, 0, 0)):
+def drop(lmp, tmp_path, V, fixargs="", density=COTTON.density, dt=None, ascii=False, tangential=0.0, w0=(0, 0, 0)):
     f = write_stl(tmp_path / "plate.stl", plate(n=3) * (1e3 if ascii else 1.0), binary=not ascii)
     gap = 20e-6
     dt = dt if dt is not None else gap / V / 10
@@ -44,7 +44,7 @@ def drop(lmp, tmp_path, V, fixargs="", density=1540.0, dt=None, ascii=False, tan
 @pytest.mark.parametrize("V", [1.0, 5.0, 20.0, 80.0])
 def test_normal_restitution_impulse(lmp, tmp_path, V):
     x, v, w = drop(lmp, tmp_path, V)
-    e = contact.restitution(V, contact.yield_velocity_sphere())
+    e = impact.restitution(V, impact.yield_velocity_sphere())
     assert v[2] / V == pytest.approx(e, rel=1e-9)
     assert abs(v[0]) < 1e-12 and abs(v[1]) < 1e-12
     assert lmp.extract_fix("w", 0, 0) == 1.0     # one impact counted
@@ -57,28 +57,27 @@ def test_normal_restitution_impulse(lmp, tmp_path, V):
 
 @pytest.mark.parametrize("V", [1.0, 5.0, 20.0, 80.0])
 def test_normal_restitution_hertz(lmp, tmp_path, V):
-    # contact time 2.87 (m^2 / (R E*^2 V))^(1/5): resolve it with about 100 steps
-    estar = contact.equivalent_modulus()
-    tc = 2.87 * (M_SPHERE**2 / (R_BEAD * estar**2 * V)) ** 0.2
+    # resolve the Hertz contact time with about 100 steps
+    tc = impact.hertz_contact_time(V, M_SPHERE, R_BEAD)
     x, v, w = drop(lmp, tmp_path, V, fixargs="model hertz", dt=tc / 100)
-    e = contact.restitution(V, contact.yield_velocity_sphere())
+    e = impact.restitution(V, impact.yield_velocity_sphere())
     assert v[2] / V == pytest.approx(e, rel=0.01)
     assert lmp.extract_fix("w", 0, 0) == 1.0
 
 
 def test_ascii_mm_file_same_as_binary_m(lmp, tmp_path):
     x, v, w = drop(lmp, tmp_path, 20.0, fixargs="units mm", ascii=True)
-    e = contact.restitution(20.0, contact.yield_velocity_sphere())
+    e = impact.restitution(20.0, impact.yield_velocity_sphere())
     assert v[2] / 20.0 == pytest.approx(e, rel=1e-9)
 
 
 def test_vy_mass_keyword(lmp, tmp_path):
     # a bead carrying a rod segment 7.5x heavier than its sphere: V_y drops by sqrt(7.5)
-    dens = 7.5 * 1540.0
+    dens = 7.5 * COTTON.density
     x, v, w = drop(lmp, tmp_path, 3.0, fixargs="vy mass", density=dens)
-    vy = contact.yield_velocity_mass(R_BEAD, 7.5 * M_SPHERE)
-    assert vy == pytest.approx(contact.yield_velocity_sphere() / math.sqrt(7.5), rel=1e-3)
-    assert v[2] / 3.0 == pytest.approx(contact.restitution(3.0, vy), rel=1e-9)
+    vy = impact.yield_velocity_mass(R_BEAD, 7.5 * M_SPHERE)
+    assert vy == pytest.approx(impact.yield_velocity_sphere() / math.sqrt(7.5), rel=1e-3)
+    assert v[2] / 3.0 == pytest.approx(impact.restitution(3.0, vy), rel=1e-9)
     assert v[2] / 3.0 < 0.99
 
 
@@ -87,12 +86,12 @@ def test_oblique_sticking(lmp, tmp_path, V, vt):
     """Below the critical angle (seed eq. 40) the bead leaves rolling: v_t' = 5/7 v_t."""
     f = 0.3
     x, v, w = drop(lmp, tmp_path, V, fixargs=f"friction {f}", tangential=vt)
-    e = contact.restitution(V, contact.yield_velocity_sphere())
-    assert math.atan(vt / V) < contact.critical_angle(e, f)
+    e = impact.restitution(V, impact.yield_velocity_sphere())
+    assert math.atan(vt / V) < impact.critical_angle(e, f)
     assert v[0] == pytest.approx(5 / 7 * vt, rel=1e-9)
     assert v[2] == pytest.approx(e * V, rel=1e-9)
     assert w[1] == pytest.approx(v[0] / R_BEAD, rel=1e-9)     # rolling without slip
-    ref_v, ref_w, sliding = contact.impact([vt, 0, -V], [0, 0, 0], [0, 0, 1], M_SPHERE, R_BEAD, e, f)
+    ref_v, ref_w, sliding = impact.impact([vt, 0, -V], [0, 0, 0], [0, 0, 1], M_SPHERE, R_BEAD, e, f)
     assert not sliding
     np.testing.assert_allclose(v, ref_v, rtol=1e-9, atol=1e-12)
 
@@ -102,8 +101,8 @@ def test_oblique_sliding(lmp, tmp_path, V, vt):
     """Above the critical angle: Coulomb impulse f J_n, spin 5/2 f (1+e) V_n / R."""
     f = 0.3
     x, v, w = drop(lmp, tmp_path, V, fixargs=f"friction {f}", tangential=vt)
-    e = contact.restitution(V, contact.yield_velocity_sphere())
-    assert math.atan(vt / V) > contact.critical_angle(e, f)
+    e = impact.restitution(V, impact.yield_velocity_sphere())
+    assert math.atan(vt / V) > impact.critical_angle(e, f)
     assert v[0] == pytest.approx(vt - f * (1 + e) * V, rel=1e-9)
     assert v[2] == pytest.approx(e * V, rel=1e-9)
     assert w[1] == pytest.approx(2.5 * f * (1 + e) * V / R_BEAD, rel=1e-9)
@@ -114,8 +113,8 @@ def test_oblique_with_spin(lmp, tmp_path):
     V, vt, f = 10.0, 1.0, 0.2
     w0 = (0.0, -3e6, 0.0)
     x, v, w = drop(lmp, tmp_path, V, fixargs=f"friction {f}", tangential=vt, w0=w0)
-    e = contact.restitution(V, contact.yield_velocity_sphere())
-    ref_v, ref_w, sliding = contact.impact([vt, 0, -V], w0, [0, 0, 1], M_SPHERE, R_BEAD, e, f)
+    e = impact.restitution(V, impact.yield_velocity_sphere())
+    ref_v, ref_w, sliding = impact.impact([vt, 0, -V], w0, [0, 0, 1], M_SPHERE, R_BEAD, e, f)
     assert sliding
     np.testing.assert_allclose(v, ref_v, rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(w, ref_w, rtol=1e-9, atol=1e-6)
@@ -134,7 +133,7 @@ def test_no_tunnelling_thin_wall(lmp, tmp_path, model, dt):
         with pytest.raises(Exception, match="thin.stl at 300 m/s .*needs 20 steps per contact"):
             lmp.command("run 20")
         lmp.command("clear")
-        tc = 2.87 * (M_SPHERE**2 / (R_BEAD * contact.equivalent_modulus()**2 * 300.0)) ** 0.2
+        tc = impact.hertz_contact_time(300.0, M_SPHERE, R_BEAD)
         bead_scene(lmp, [f], (0, 0, 0.2e-3), (3.0, 0, -300.0), dt=tc / 20, fixargs="model hertz", box_half=0.5)
         nsteps = int(2 * 0.2e-3 / 300.0 / (tc / 20))
     lmp.command(f"run {nsteps}")

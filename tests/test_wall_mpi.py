@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from conftest import dump_rows
-from vortexfiber import contact, run
+from vortexfiber import run
+from vortexfiber.reference import impact
 from vortexfiber.geometry import plate
 from vortexfiber.stl import write_stl
 
@@ -27,7 +28,7 @@ def test_same_on_one_and_two_ranks(repo, tmp_path, model):
     np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-15)
     # every bead has bounced once: v_z > 0 and near e_n * 20 m/s (gravity changes it by < 1e-5;
     # hertz at 25 steps per contact: within 1 %, docs/fix_wall_mesh.md)
-    e = contact.restitution(20.0, contact.yield_velocity_sphere())
+    e = impact.restitution(20.0, impact.yield_velocity_sphere())
     np.testing.assert_allclose(a[:, 6], e * 20.0, rtol=1e-4 if model == "impulse" else 1e-2)
 
 

@@ -16,14 +16,16 @@ import numpy as np
 import pytest
 
 from conftest import REPO, commands, dump_rows
-from vortexfiber import contact, run
+from vortexfiber import run
+from vortexfiber.materials import COTTON
+from vortexfiber.reference import impact
 from vortexfiber.geometry import write_plate
 from vortexfiber.stl import write_stl
 from wallscene import R_BEAD, fin_stl
 
 L_ROD = 1e-4
-M_BEAD = 1540 * math.pi * R_BEAD**2 * L_ROD / 2      # half a 0.1 mm rod's mass, as the fiber ends
-VY = contact.yield_velocity_sphere()
+M_BEAD = COTTON.density * math.pi * R_BEAD**2 * L_ROD / 2      # half a 0.1 mm rod's mass, as the fiber ends
+VY = impact.yield_velocity_sphere()
 
 
 def knife(tmp_path, half_y=5e-4, depth=5e-4):
@@ -78,7 +80,7 @@ def test_normal_rod_impact_known_answer(lmp, tmp_path, u, V):
     free_rod(lmp, knife(tmp_path), xa, xb, (0, 0, -V), 1e-8)
     lmp.command("run 10")
     v, w, x = vel(lmp)
-    e = contact.restitution(V, VY)
+    e = impact.restitution(V, VY)
     ms = 1.0 / ((1 - u) ** 2 / M_BEAD + u**2 / M_BEAD)
     J = (1 + e) * ms * V
     np.testing.assert_allclose(v[0], [0, 0, -V + (1 - u) * J / M_BEAD], rtol=0, atol=1e-9 * V)
@@ -107,7 +109,7 @@ def test_hertz_rod_contact_rebounds_with_e_n(lmp, tmp_path, u, V):
     """model hertz: the rod's spring-dashpot on the knife edge (m* at the contact point, 50 steps
     per contact) gives each bead the impulse model's answer within 1 % of V, counted once."""
     ms = 1.0 / ((1 - u) ** 2 / M_BEAD + u**2 / M_BEAD)
-    estar = contact.equivalent_modulus()
+    estar = impact.equivalent_modulus()
     tc = 2.87 * (ms**2 / (R_BEAD * estar**2 * V)) ** 0.2
     dt = tc / 50
     z0 = R_BEAD + 3.3 * V * dt
@@ -115,7 +117,7 @@ def test_hertz_rod_contact_rebounds_with_e_n(lmp, tmp_path, u, V):
              fixargs="model hertz")
     lmp.command("run 80")
     v, w, x = vel(lmp)
-    e = contact.restitution(V, VY)
+    e = impact.restitution(V, VY)
     J = (1 + e) * ms * V
     np.testing.assert_allclose(v[:, 2], [-V + (1 - u) * J / M_BEAD, -V + u * J / M_BEAD], rtol=0, atol=1e-2 * V)
     assert lmp.extract_fix("w", 0, 1, 4) == 1.0 and lmp.extract_fix("w", 0, 0) == 1.0
@@ -133,7 +135,7 @@ def test_rod_stored_on_both_beads_counts_once(lmp, tmp_path, newton):
              newton=newton)
     lmp.command("run 10")
     v, w, x = vel(lmp)
-    e = contact.restitution(V, VY)
+    e = impact.restitution(V, VY)
     J = (1 + e) * V / ((1 - u) ** 2 / M_BEAD + u**2 / M_BEAD)
     np.testing.assert_allclose(v[:, 2], [-V + (1 - u) * J / M_BEAD, -V + u * J / M_BEAD], rtol=1e-12)
     assert lmp.extract_fix("w", 0, 1, 4) == 1.0
@@ -304,7 +306,7 @@ def test_rod_landing_flat_rebounds_as_its_beads(fin_runs):
     e_n V (5 m/s, e_n = 0.9812), the fiber rebounds as one rod."""
     d, tal = fin_runs["plate"]["dump"], fin_runs["plate"]["tallies"]
     assert tal[0] == 11 and tal[5] == 0
-    np.testing.assert_allclose(d[:, 6], contact.restitution(5.0, VY) * 5.0, rtol=1e-4)
+    np.testing.assert_allclose(d[:, 6], impact.restitution(5.0, VY) * 5.0, rtol=1e-4)
 
 
 @pytest.mark.parametrize("name", ["two", "split1", "split2", "restart21", "hertz_two", "hertz_split1",

@@ -5,7 +5,10 @@ import math
 
 import numpy as np
 
-R_BEAD = 10e-6  # bead radius of the seed's 20 um fiber
+from vortexfiber.materials import COTTON
+
+R_BEAD = COTTON.diameter / 2  # bead radius of the seed's 20 um fiber
+M_SPHERE = 4 / 3 * math.pi * R_BEAD**3 * COTTON.density   # a solid cotton sphere of that radius
 
 
 def box(lo, hi, inward: bool = False) -> np.ndarray:
@@ -40,7 +43,7 @@ def cylinder(radius: float, y0: float, y1: float, nseg: int, cone_radius1: float
 
 
 def bead_scene(lmp, stl_files, x0, v0, w0=(0, 0, 0), dt=1e-8, fixargs: str = "",
-               density: float = 1540.0, radius: float = R_BEAD, box_half: float = 5e-3, gravity: float = 0.0):
+               density: float = COTTON.density, radius: float = R_BEAD, box_half: float = 5e-3, gravity: float = 0.0):
     """One bead (atom_style sphere, nve/sphere) with fix wall/mesh 'w'; nothing run yet."""
     files = " ".join(str(f) for f in stl_files)
     b = box_half

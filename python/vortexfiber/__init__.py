@@ -9,7 +9,8 @@ other scene: :class:`vortexfiber.Scene`, :mod:`~vortexfiber.general`, from TOML 
 :mod:`~vortexfiber.run` (LAMMPS in-process or as ``lmp``; :mod:`~vortexfiber.sweep` for several
 conditions) -> :mod:`~vortexfiber.analysis` (MDAnalysis) -> :mod:`~vortexfiber.plot`;
 :mod:`~vortexfiber.demo` runs the chain end to end. Known answers for the tests:
-:mod:`~vortexfiber.analytic` (beams, frequencies) and :mod:`~vortexfiber.contact` (wall impacts).
+:mod:`~vortexfiber.reference` (:mod:`~vortexfiber.reference.beam`: beams, frequencies;
+:mod:`~vortexfiber.reference.impact`: wall impacts).
 """
 from __future__ import annotations
 

@@ -34,6 +34,8 @@ from MDAnalysis.lib.util import anyopen
 from MDAnalysis.analysis.base import AnalysisBase
 from MDAnalysis.transformations.base import TransformationBase
 
+from .materials import COTTON
+
 DATA_ATOM_STYLE = "id resid type diameter density x y z"   # atom_style bpm/sphere data files
 
 
@@ -281,7 +283,7 @@ def zero_crossings(t: np.ndarray, z: np.ndarray, band: float) -> tuple[np.ndarra
 # ------------------------------------------------------------------------------ observables
 # (docs/observables.md: one sentence, a formula and a test each)
 
-def yarn_radius_from_count(tex: float, fiber_density: float = 1540.0, packing: float = 0.55) -> float:
+def yarn_radius_from_count(tex: float, fiber_density: float = COTTON.density, packing: float = 0.55) -> float:
     """Radius (m) of a yarn of linear density ``tex`` (g/km) made of fibers of ``fiber_density``
     (kg/m^3) at a ``packing`` fraction: pi r^2 packing fiber_density = tex x 1e-6 kg/m."""
     if not (tex > 0 and fiber_density > 0 and 0 < packing <= 1):

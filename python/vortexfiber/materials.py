@@ -1,6 +1,8 @@
 """Fiber materials: diameter, density, Young's modulus, Poisson's ratio and the yield strength the
-wall restitution law uses (``fix wall/mesh`` keyword ``bead``). One place for the cotton defaults
-of the seed's Table 1; :mod:`vortexfiber.fiber` and the scenes take them from here."""
+wall restitution law uses (``fix wall/mesh`` keyword ``bead``), and the nozzle wall's elastic
+constants (keyword ``wall``). One place for the numbers of the seed's Table 1 (cotton fiber,
+ceramic nozzle), which are also the defaults of the C++ fixes: :mod:`vortexfiber.fiber`, the
+scenes, :mod:`vortexfiber.reference`, the tests and the benchmarks take them from here."""
 from __future__ import annotations
 
 import difflib
@@ -30,6 +32,9 @@ class Material:
 COTTON = Material(diameter=20e-6, density=1540.0, youngs=8e9, poisson=0.0, yield_strength=0.5e9)
 
 MATERIALS: dict[str, Material] = {"cotton": COTTON}
+
+# seed Table 1: the nozzle wall, E = 320 GPa, nu = 0.22 (fix wall/mesh's default keyword wall)
+WALL_YOUNGS, WALL_POISSON = 320e9, 0.22
 
 
 def closest(name: str, choices) -> str:

@@ -1,7 +1,8 @@
 """Reference formulas of the bead-wall impact model (seed section 2.2; docs/fix_wall_mesh.md).
 
 The C++ fix ``wall/mesh`` implements the same laws; these functions give the known answers its
-tests compare against, and the numbers quoted in ``docs/fix_wall_mesh.md``.
+tests compare against, and the numbers quoted in ``docs/fix_wall_mesh.md``. Their defaults are
+the fix's: the cotton fiber and nozzle wall of :mod:`vortexfiber.materials`.
 """
 from __future__ import annotations
 
@@ -9,31 +10,34 @@ import math
 
 import numpy as np
 
-# seed Table 1
-E_WALL, NU_WALL = 320e9, 0.22
-E_BEAD, NU_BEAD = 8e9, 0.0
-YIELD_BEAD = 0.5e9
-RHO_BEAD = 1540.0
+from ..materials import COTTON, WALL_POISSON, WALL_YOUNGS
 
 
-def equivalent_modulus(E_s: float = E_WALL, nu_s: float = NU_WALL, E_p: float = E_BEAD,
-                       nu_p: float = NU_BEAD) -> float:
+def equivalent_modulus(E_s: float = WALL_YOUNGS, nu_s: float = WALL_POISSON, E_p: float = COTTON.youngs,
+                       nu_p: float = COTTON.poisson) -> float:
     """E* = [(1 - nu_s^2)/E_s + (1 - nu_p^2)/E_p]^-1 (seed eq. 37)."""
     return 1.0 / ((1 - nu_s**2) / E_s + (1 - nu_p**2) / E_p)
 
 
-def yield_velocity_sphere(sigma_y: float = YIELD_BEAD, estar: float | None = None,
-                          rho: float = RHO_BEAD) -> float:
+def yield_velocity_sphere(sigma_y: float = COTTON.yield_strength, estar: float | None = None,
+                          rho: float = COTTON.density) -> float:
     """V_y = 1.56 sqrt(sigma_y^5 / (E*^4 rho)), a solid sphere of the particle density."""
     estar = equivalent_modulus() if estar is None else estar
     return 1.56 * math.sqrt(sigma_y**5 / (estar**4 * rho))
 
 
-def yield_velocity_mass(radius: float, mass: float, sigma_y: float = YIELD_BEAD,
+def yield_velocity_mass(radius: float, mass: float, sigma_y: float = COTTON.yield_strength,
                         estar: float | None = None) -> float:
     """V_y^2 = pi^5 R^3 sigma_y^5 / (30 E*^4 m), the bead's real mass."""
     estar = equivalent_modulus() if estar is None else estar
     return math.sqrt(math.pi**5 * radius**3 * sigma_y**5 / (30 * estar**4 * mass))
+
+
+def hertz_contact_time(vn: float, mass: float, radius: float, estar: float | None = None) -> float:
+    """Duration of an elastic Hertz impact of a sphere at normal speed vn on a plane,
+    t_c = 2.87 (m^2 / (R E*^2 V))^(1/5) (Johnson 1985, sec. 11.4)."""
+    estar = equivalent_modulus() if estar is None else estar
+    return 2.87 * (mass**2 / (radius * estar**2 * vn)) ** 0.2
 
 
 def restitution(vn: float, vy: float) -> float:
