@@ -24,7 +24,7 @@ E, NU, D, RHO, ROD = COTTON.youngs, COTTON.poisson, COTTON.diameter, COTTON.dens
 
 
 def make_scene(model: str, data: Path, dt: float):
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     area, inertia = math.pi * D**2 / 4, math.pi * D**4 / 64
     G = E / (2 * (1 + NU))
     cmds = ["units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array",

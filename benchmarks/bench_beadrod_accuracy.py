@@ -31,7 +31,7 @@ def scene(n_rods: int, dt: float, fix_extra: str = "", length: float = L):
     fib = fiber.cantilever(length, n_rods)
     b = 1.2 * length
     data = fiber.write_data(TMP / f"c{n_rods}.data", fib, box=(-0.1 * b, b, -b, b, -0.1 * b, 0.1 * b))
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     for c in ["units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array",
               f"comm_modify cutoff {3 * fib.rod_lengths[0]}", f"read_data {data}", "bond_style zero",
               "bond_coeff *", f"fix br all beadrod {E} nu 0.0 {fix_extra}", "group clamp id 1 2",

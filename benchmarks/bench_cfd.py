@@ -74,7 +74,7 @@ def conditions(dirs: list[str]) -> None:
 def loop_time(files: scene.SceneFiles, steps: int) -> float:
     from vortexfiber import run
 
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         for k, v in files.variables().items():
             lmp.command(f"variable {k} index {v}")

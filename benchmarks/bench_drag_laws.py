@@ -50,7 +50,7 @@ def _commands(lmp, cmds) -> None:
 
 def fiber_scene(data: pathlib.Path, dt: float | None, beadrod: str = "", log: str | None = None):
     """A LAMMPS instance holding the fiber of ``data`` with fix beadrod and the integrator."""
-    lmp = run.lammps(log=log)
+    lmp = run.lammps_with_plugin(log=log)
     _commands(lmp, ["units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array",
                     "comm_modify cutoff 3e-4 vel yes", "special_bonds lj 0 1 1 coul 1 1 1",
                     f"read_data {data}", "bond_style zero", "bond_coeff *",

@@ -20,7 +20,7 @@ from vortexfiber.sweep import run_sweep
 
 
 def loop_time(files: scene.SceneFiles, steps: int, drop: str | None) -> float:
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         for k, v in files.variables().items():
             lmp.command(f"variable {k} index {v}")

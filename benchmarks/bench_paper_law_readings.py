@@ -38,55 +38,11 @@ import numpy as np
 
 from vortexfiber import fiber, field, run
 from vortexfiber.materials import COTTON
+from vortexfiber.reference.drag import READINGS, cylinder, independence, reading
 
 RHO, MU, D, ROD = 1.2, 1.8e-5, COTTON.diameter, 1e-4
 L_FIBER = 525 * D
-EULER_GAMMA = 0.5772156649015329
 LAWS = ("paper", "stokes", "stokes/rft", "cotton")
-
-
-# ------------------------------------------------------------------ the readings (closed forms)
-def _eq28(Re, ang):
-    return 0.9 * Re ** -0.316 * max(math.cos(ang), 0.0) ** 1.355 + 0.078 * max(math.sin(2 * ang), 0.0) ** 1.12
-
-
-def _eq29(Re, ang):
-    s = max(math.sin(ang), 0.0)
-    return 0.811 * s ** 1.395 + 10.593 * Re ** -0.847 * s ** 0.895
-
-
-def reading(name: str, Re: float, theta: float) -> tuple[float, float]:
-    """(C_Dn, C_Dt) of one reading; theta from the rod axis (0 = axial flow)."""
-    if name == "swapped":
-        return _eq29(Re, theta), _eq28(Re, theta)
-    if name == "printed":
-        return _eq28(Re, theta), _eq29(Re, theta)
-    if name == "normal":
-        psi = math.pi / 2 - theta
-        return _eq28(Re, psi), _eq29(Re, psi)
-    raise KeyError(name)
-
-
-READINGS = ("swapped", "printed", "normal")
-
-
-# ------------------------------------------------------------------ references
-def white(Re: float) -> float:
-    return 1.0 + 10.0 * Re ** (-2.0 / 3.0) if Re >= 1.0 else math.nan
-
-
-def oseen(Re: float) -> float:
-    return 8 * math.pi / (Re * (0.5 - EULER_GAMMA - math.log(Re / 8))) if Re < 1.0 else math.nan
-
-
-def cylinder(Re: float) -> float:
-    """the cross-flow reference: White for Re >= 1, Oseen below"""
-    return white(Re) if Re >= 1.0 else oseen(Re)
-
-
-def independence(Re: float, theta: float) -> float:
-    """C_Dn (on |V| V_n) of an inclined cylinder by the independence principle"""
-    return math.sin(theta) * white(Re * math.sin(theta))
 
 
 # ------------------------------------------------------------------ the plug-in's laws
@@ -100,10 +56,10 @@ class Probe:
         g = field.from_function(field.Uniform((0.0, 0.0, 0.0)), (-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3),
                                 2.5e-4, RHO, MU)
         self.grid = g.write_vtk(tmp / "still.vtk")
-        self.lmp = run.lammps()
+        self.lmp = run.lammps_with_plugin()
         for c in ("units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array",
                   f"read_data {data}", "bond_style zero", "bond_coeff *", "comm_modify cutoff 3e-4",
-                  "fix br all beadrod 8e9 nu 0.0 dtcheck auto", "timestep 1e-12"):
+                  f"fix br all beadrod {COTTON.youngs:g} nu {COTTON.poisson:g} dtcheck auto", "timestep 1e-12"):
             self.lmp.command(c)
         self.law = None
 

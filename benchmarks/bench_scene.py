@@ -49,7 +49,7 @@ def make_snapshots(files: scene.SceneFiles, folder: Path, count: int) -> tuple[l
     first at step 0). Returns them, the CPU time of the run and its number of steps."""
     info = files.scene_info()
     nsteps = int(info["run"]["nsteps"])
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     snaps, cpu = [], 0.0
     try:
         for k, v in files.variables().items():
@@ -72,7 +72,7 @@ def make_snapshots(files: scene.SceneFiles, folder: Path, count: int) -> tuple[l
 
 def variant(inp: Path, files: scene.SceneFiles, snap: Path, name: str, dump: Path):
     """A LAMMPS instance at the snapshot with the fixes of variant ``name``, set up (run 0)."""
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     for k, v in files.variables().items():
         lmp.command(f"variable {k} index {v}")
     lmp.command(f"variable dumpfile index {dump}")

@@ -30,7 +30,7 @@ REPO = pathlib.Path(__file__).resolve().parents[1]
 
 def loop_time(n: int, steps: int, wall: bool, seed: int = 1) -> float:
     rng = np.random.default_rng(seed)
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         for c in ["units si", "atom_style sphere", "atom_modify map array", "boundary f f f",
                   "region box block -8e-3 8e-3 -12e-3 6e-3 -8e-3 8e-3", "create_box 1 box"]:
@@ -86,7 +86,7 @@ def fiber_loop_time(nfib: int, steps: int, wall: str, folder: pathlib.Path, spee
                 "1 atom types", "1 bond types", "", "-8e-3 8e-3 xlo xhi", "-12e-3 6e-3 ylo yhi",
                 "-8e-3 8e-3 zlo zhi", "", "Atoms # bpm/sphere", ""]
         data.write_text("\n".join(head + atoms + ["", "Velocities", ""] + vel + ["", "Bonds", ""] + bonds) + "\n")
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         for c in ["units si", "atom_style bpm/sphere", "atom_modify map array", "boundary f f f",
                   f"read_data {data} extra/special/per/atom 4", "bond_style zero", "bond_coeff *",

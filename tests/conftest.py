@@ -57,7 +57,7 @@ def make_data() -> ModuleType:
 @pytest.fixture
 def lmp():
     """A fresh LAMMPS instance with the vortexfiber styles, closed after the test."""
-    inst = run.lammps()
+    inst = run.lammps_with_plugin()
     yield inst
     inst.close()
 

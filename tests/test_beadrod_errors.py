@@ -98,7 +98,7 @@ def test_dtcheck_auto_trades_axial_stiffness(tmp_path):
     from vortexfiber import run
 
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     try:
         fib = fiber.straight(1e-3, n_rods=10)
         fib.velocity = [0.0, 0.1, 0.0]

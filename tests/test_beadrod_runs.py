@@ -10,7 +10,7 @@ from conftest import by_id
 
 def test_dtcheck_auto_factors_are_per_run(tmp_path):
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     fib = fiber.straight(1e-3, n_rods=10)
     dt0 = axial_dt(fib.rod_lengths[0])
     setup(lmp, fib, tmp_path, fix_args="8e9 nu 0.0 dtcheck auto", dt=3.0 * dt0)

@@ -57,7 +57,7 @@ def test_deleted_bead_cuts_the_fiber(tmp_path, gone, partner, rods, fibers):
     the pieces stay at rest, and their loads under a deformation are exactly those of the same
     pieces given to a fix defined after the deletion (their own rest states)."""
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     try:
         setup(lmp, fiber.crimped(**CRIMP), tmp_path)
         lmp.command("run 10")
@@ -73,7 +73,7 @@ def test_deleted_bead_cuts_the_fiber(tmp_path, gone, partner, rods, fibers):
     assert f"{rods} rods removed (bead {gone}, the rod partner of bead {partner}, is gone" in text
     assert f"now {fibers} fibers" in text
 
-    ref = run.lammps()
+    ref = run.lammps_with_plugin()
     try:
         commands(ref, f"""units si
 atom_style bpm/sphere
@@ -98,7 +98,7 @@ timestep 1e-9""")
 
 def test_deleted_bond_cuts_the_fiber(tmp_path):
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     try:
         setup(lmp, fiber.crimped(**CRIMP), tmp_path)
         commands(lmp, "group pair id 4 5\ndelete_bonds pair bond 1 remove")
@@ -180,13 +180,13 @@ def _restart(tmp_path, rest=""):
     """A crimped fiber (rest geometry) written to a restart file, read back into a new instance
     with ``fix br all beadrod ... <rest>``; returns (instance, log text) after run 0."""
     fib = fiber.crimped(1e-3, amplitude=0.1e-3, wavelength=0.5e-3)
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     setup(lmp, fib, tmp_path)
     lmp.command("run 0")
     lmp.command(f"write_restart {tmp_path / 'f.restart'}")
     lmp.close()
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     commands(lmp, f"""read_restart {tmp_path / 'f.restart'}
 comm_modify cutoff 3e-4
 fix br all beadrod {E_COTTON} nu 0.0 {rest}
@@ -208,7 +208,7 @@ def test_rest_straight_after_restart(tmp_path):
         lmp.close()
     assert "rest state straight (restored from the restart file and made straight" in log.read_text()
     # the same loads as rest straight from the data file
-    ref = run.lammps()
+    ref = run.lammps_with_plugin()
     try:
         setup(ref, fiber.crimped(1e-3, amplitude=0.1e-3, wavelength=0.5e-3), tmp_path,
               fix_args=f"{E_COTTON} nu 0.0 rest straight")
@@ -231,12 +231,12 @@ def test_restart_keeps_its_rest_state(tmp_path):
 
 def test_rest_geometry_cannot_undo_a_straight_restart(tmp_path):
     fib = fiber.crimped(1e-3, amplitude=0.1e-3, wavelength=0.5e-3)
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     setup(lmp, fib, tmp_path, fix_args=f"{E_COTTON} nu 0.0 rest straight")
     lmp.command("run 0")
     lmp.command(f"write_restart {tmp_path / 's.restart'}")
     lmp.close()
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         commands(lmp, f"read_restart {tmp_path / 's.restart'}\ncomm_modify cutoff 3e-4\n"
                       f"fix br all beadrod {E_COTTON} nu 0.0 rest geometry\nfix nve all nve/bpm/sphere")
@@ -258,7 +258,7 @@ def test_fiber_cut_inside_a_run_by_fix_evaporate(tmp_path, gone, partner, fibers
     thermo_modify lost/bond ignore): the fix notices it at that step, cuts the fiber there, and
     the pieces stay at rest for the rest of the run."""
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     try:
         setup(lmp, fiber.crimped(**CRIMP), tmp_path)
         _, x0 = _by_tag(lmp, "x")

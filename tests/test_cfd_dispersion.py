@@ -199,7 +199,7 @@ def test_seed_changes_the_walk(lmp, tmp_path):
     grid = turbulent_field(tmp_path / "g.vtk")
     res = []
     for seed in (1, 2, 1):
-        inst = run.lammps()
+        inst = run.lammps_with_plugin()
         tracer_scene(inst, grid, 50, T_L / 100, drw=f"dispersion drw seed {seed}")
         inst.command("run 200")
         res.append(by_id(inst, "x"))
@@ -316,7 +316,7 @@ def test_warns_once_when_eddies_are_shorter_than_the_step(tmp_path):
     resolved: one warning naming a bead, T_L and the step (not one per step)."""
     grid = turbulent_field(tmp_path / "g.vtk", eps=1e6)
     log = tmp_path / "log.lammps"
-    inst = run.lammps(log=str(log))
+    inst = run.lammps_with_plugin(log=str(log))
     tracer_scene(inst, grid, 20, 1e-6)
     inst.command("run 20")
     inst.close()

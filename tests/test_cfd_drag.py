@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import REPO, by_id, commands
+from conftest import by_id, commands
 from vortexfiber import fiber, field, run
 
 RHO, MU, D = 1.2, 1.8e-5, 20e-6
@@ -547,7 +547,7 @@ def test_reynolds_outside_the_law_range_warns_once(lmp, tmp_path):
     Re = float(warn[0].split("Re_p = ")[1].split()[0])
     assert abs(Re / (rho * D * U / MU) - 1) < 1e-3, warn[0]
     # in range: no warning
-    inst = run.lammps(log=str(tmp_path / "log2.lammps"))
+    inst = run.lammps_with_plugin(log=str(tmp_path / "log2.lammps"))
     try:
         g2 = field.from_function(field.Uniform((0, 5.0, 0)), (-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3), 2.5e-4, RHO, MU)
         fiber_scene(inst, tmp_path)
@@ -613,11 +613,10 @@ def test_masked_cell_is_an_error_by_default(lmp, tmp_path):
 
 
 # ------------------------------------------------------------------ Lawryshyn cantilever
-def test_lawryshyn_cantilever(tmp_path, monkeypatch):
+def test_lawryshyn_cantilever(tmp_path):
     """Seed section 3.1.2 / Table 2: free-end deflection within 3 % of 24.8 um at 50 rods with the
     stokes law (Re_p ~ 1e-3), converging as rods are added (docs/validation.md)."""
-    monkeypatch.syspath_prepend(str(REPO / "benchmarks"))
-    import cantilever_channel as cc
+    import channel_cantilever as cc
 
     w = cc.analytic_deflection()
     assert abs(w - 24.8e-6) < 0.05e-6   # docs/validation.md, known answer 1
@@ -630,26 +629,23 @@ def test_lawryshyn_cantilever(tmp_path, monkeypatch):
 
 
 def test_paper_law_readings_against_cylinder():
-    """The evidence of docs/fix_cfd_drag.md ("Reading of eq. 28-29"), from the benchmark's
-    closed forms: the printed labels give no cross-flow normal drag, the angle-from-normal
+    """The evidence of docs/fix_cfd_drag.md ("Reading of eq. 28-29"), from the closed forms of
+    vortexfiber.reference.drag: the printed labels give no cross-flow normal drag, the angle-from-normal
     reading makes axial drag exceed cross-flow drag and misses the cylinder by > 80 %; the
     swapped reading (the one implemented, checked against the plug-in to 1e-12) is within 5 % of
     the cylinder at Re_p = 1, within 35 % on 1 <= Re_p <= 100, with axial < normal drag."""
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("readings", REPO / "benchmarks" / "bench_paper_law_readings.py")
-    b = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(b)
+    from vortexfiber.reference import drag
     res = (1, 2, 5, 10, 20, 50, 100)
     half = math.pi / 2
     for Re in res:
-        cyl = b.white(Re)
-        assert b.reading("printed", Re, half)[0] < 1e-12 and b.reading("printed", Re, 0.0)[1] == 0.0
-        n_cd, n_ct = b.reading("normal", Re, half)[0], b.reading("normal", Re, 0.0)[1]
+        cyl = drag.white(Re)
+        assert drag.reading("printed", Re, half)[0] < 1e-12 and drag.reading("printed", Re, 0.0)[1] == 0.0
+        n_cd, n_ct = drag.reading("normal", Re, half)[0], drag.reading("normal", Re, 0.0)[1]
         assert n_ct > n_cd and n_cd < 0.2 * cyl
-        s_cd, s_ct = b.reading("swapped", Re, half)[0], b.reading("swapped", Re, 0.0)[1]
+        s_cd, s_ct = drag.reading("swapped", Re, half)[0], drag.reading("swapped", Re, 0.0)[1]
         assert s_ct < s_cd and abs(s_cd / cyl - 1) < 0.35
         # the implemented law is the swapped reading
         for th in (0.0, 0.3, 0.9, half):
-            assert abs(b.reading("swapped", Re, th)[0] - paper_cd(Re, th)[0]) <= 1e-12 * paper_cd(Re, 1.0)[0]
-            assert abs(b.reading("swapped", Re, th)[1] - paper_cd(Re, th)[1]) <= 1e-12 * paper_cd(Re, 0.0)[1]
-    assert abs(b.reading("swapped", 1.0, half)[0] / b.white(1.0) - 1) < 0.05
+            assert abs(drag.reading("swapped", Re, th)[0] - paper_cd(Re, th)[0]) <= 1e-12 * paper_cd(Re, 1.0)[0]
+            assert abs(drag.reading("swapped", Re, th)[1] - paper_cd(Re, th)[1]) <= 1e-12 * paper_cd(Re, 0.0)[1]
+    assert abs(drag.reading("swapped", 1.0, half)[0] / drag.white(1.0) - 1) < 0.05

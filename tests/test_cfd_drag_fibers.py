@@ -26,7 +26,7 @@ def test_bead_created_after_the_fixes_gets_the_sphere_drag(tmp_path, law):
     drag of its diameter (it used to stop the run: "cannot find the length of fiber 0"); the
     fiber's beads keep their fiber drag."""
     log = tmp_path / "log.lammps"
-    lmp = run.lammps(log=str(log))
+    lmp = run.lammps_with_plugin(log=str(log))
     try:
         fiber_scene(lmp, tmp_path)
         lmp.command(f"fix d all cfd/drag {still_field(tmp_path)} drag {law}")

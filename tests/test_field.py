@@ -64,7 +64,7 @@ def test_interpolation_second_order(tmp_path):
     for h in (2e-4, 1e-4, 5e-5):
         g = field.from_function(f, (0, 2e-3, 0, 2e-3, 0, 2e-3), h, RHO, MU)
         path = g.write_vtk(tmp_path / f"s{h}.vtk")
-        inst = run.lammps()
+        inst = run.lammps_with_plugin()
         try:
             u, _, _ = sample_in_lammps(inst, path, pts)
         finally:

@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from vortexfiber import cli, general, progress, run, scene_input, sweep
+from vortexfiber import cli, general, progress, run, sweep
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
@@ -158,7 +158,7 @@ def test_sweep_display_one_line_per_job(tmp_path):
 
 def test_cli_quiet_flag(tmp_path, monkeypatch):
     seen = []
-    monkeypatch.setattr(scene_input.SceneFiles, "run", lambda self, **kw: seen.append(kw["progress"]) or
+    monkeypatch.setattr(general.SceneFiles, "run", lambda self, **kw: seen.append(kw["progress"]) or
                         {"outputs": {}, "step": 1, "ids": [1]})
     toml = REPO / "examples" / "duct" / "duct.toml"
     assert cli.main(["run-scene", str(toml), "--out", str(tmp_path / "a"), "--quiet"]) == 0

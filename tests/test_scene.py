@@ -132,8 +132,25 @@ def test_written_scene_files(tmp_path, repo):
 
 def test_static_template_is_the_generated_one(repo):
     """input_scripts/in.nozzle is `python -m vortexfiber scene --template` (regenerate it after
-    changing scene.py)."""
+    changing vortexfiber.lmp_input or the defaults of vortexfiber.nozzle)."""
     assert (repo / "input_scripts" / "in.nozzle").read_text() == scene.template()
+
+
+def test_scene_parts_have_their_own_modules():
+    """vortexfiber.scene writes and runs; the nozzle preset, the fiber's initial shape and the
+    field placement are vortexfiber.nozzle's, the input text vortexfiber.lmp_input's; the public
+    names stay importable from vortexfiber.scene (the same objects)."""
+    from vortexfiber import lmp_input, nozzle
+
+    for name in ("NozzleScene", "PRESETS", "preset", "initial_fiber", "perturb_shape", "fluid_mask",
+                 "nozzle_field", "surrogate_for", "swirl_sense", "template", "default_variables", "MM"):
+        assert getattr(scene, name) is getattr(nozzle, name), name
+    for name in ("WALLS", "THERMO_OUTPUTS", "DUMP_COLUMNS", "STRAIN_LIMIT", "SPEED_LIMIT", "STABLE_STEP_FACTOR"):
+        assert getattr(scene, name) is getattr(lmp_input, name), name
+    assert nozzle.NozzleScene.__module__ == "vortexfiber.nozzle" and not hasattr(nozzle, "write")
+    text = lmp_input.nozzle_input(nozzle.default_variables(), drag_extra="dispersion drw")
+    assert f"{lmp_input.NOZZLE_DRAG} dispersion drw\n" in text
+    assert text.replace(" dispersion drw", "") == scene.template()
 
 
 def test_short_nozzle_run(tmp_path):
@@ -190,16 +207,23 @@ def test_demo_writes_summary_and_plots(tmp_path):
 
 
 def test_thermo_table_reads_the_last_run(tmp_path):
-    from vortexfiber.demo import thermo_table
+    from vortexfiber.analysis import thermo_table
 
     log = tmp_path / "log.lammps"
-    log.write_text("LAMMPS (22 Jul 2025)\n   Step   f_wall\n 0 0\n 10 1\nLoop time of 0.1 on 1 procs\n"
-                   "   Step   f_wall   v_endy\n 10 1 -0.5\nWARNING: a warning line\n 20 3 -0.25\n"
+    first = "LAMMPS (22 Jul 2025)\n   Step   f_wall\n 0 0\n 10 1\nLoop time of 0.1 on 1 procs\n"
+    log.write_text(first + "   Step   f_wall   v_endy\n 10 1 -0.5\nWARNING: a warning line\n 20 3 -0.25\n"
                    "Loop time of 0.1 on 1 procs\nTotal wall time: 0:00:00\n")
     table = thermo_table(log)
     assert sorted(table) == ["Step", "f_wall", "v_endy"]
     np.testing.assert_array_equal(table["Step"], [10, 20])
     np.testing.assert_array_equal(table["f_wall"], [1, 3])
+    # an interrupted run (no end line, its last line cut): its complete lines
+    log.write_text(first + "   Step   f_wall   v_endy\n 10 1 -0.5\n 20 3 -0.25\n 30 4")
+    table = thermo_table(log)
+    np.testing.assert_array_equal(table["Step"], [10, 20])
+    np.testing.assert_array_equal(table["v_endy"], [-0.5, -0.25])
+    log.write_text("LAMMPS (22 Jul 2025)\nERROR: Unknown command\n")
+    assert thermo_table(log) == {}
 
 
 def test_interrupted_run_reports_what_the_dump_holds(tmp_path):
@@ -207,7 +231,8 @@ def test_interrupted_run_reports_what_the_dump_holds(tmp_path):
     log without the end line): the analysis reports the 335 steps the dump holds and marks the
     run incomplete (before: the planned 671 steps and 20 us from scene.json, as if complete)."""
     from test_analysis import write_dump
-    from vortexfiber.demo import _text, analyse
+    from vortexfiber.analysis import analyse
+    from vortexfiber.demo import _text
 
     sc = scene.NozzleScene(duration=2e-5)
     files = scene.write(tmp_path, sc)

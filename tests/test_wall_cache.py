@@ -23,7 +23,7 @@ def _state(lmp, fix):
 
 def _script_run(script, variables, fix, cache, steps, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         for k, v in variables.items():
             lmp.command(f"variable {k} index {v}")

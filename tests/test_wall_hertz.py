@@ -163,7 +163,7 @@ def test_impact_too_fast_for_the_soft_shell_warns(tmp_path):
     e = impact.restitution(V, impact.yield_velocity_sphere())
     for core, warned in (("0.5", True), ("0.42", False)):
         log = tmp_path / f"log.{core}"
-        lmp = run.lammps(log=str(log))
+        lmp = run.lammps_with_plugin(log=str(log))
         try:
             n = plate_drop(lmp, tmp_path, V, contact_time(V) / 100, fixargs=f"core {core}")
             lmp.command(f"run {n + 300}")

@@ -258,7 +258,7 @@ def test_error_bead_starts_inside(lmp, tmp_path):
 
 def test_error_bead_behind_wall(tmp_path):
     f = write_stl(tmp_path / "p.stl", plate(n=1))
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     try:
         expect_error(lmp, tmp_path, [f], "", "bead 1 .* starts inside wall .*behind the triangles",
                      x0=(0, 0, -30e-6))

@@ -6,6 +6,8 @@
   a folder written by :mod:`vortexfiber.scene`, with its time step and free-end bead.
 - :class:`FreeEndMotion` follows the free end of a fiber: its position and velocity against
   time, the seed's z(t) twist cycles and a wrap angle per cycle.
+- :func:`analyse` sums up a run nozzle scene folder (the free end, the thermo columns of its log
+  by :func:`thermo_table`, the wall contact, plots), as ``vortexfiber demo`` and ``sweep`` report it.
 
 MDAnalysis stores positions and velocities in float32: a relative resolution of 6e-8, i.e. about
 1 nm on the 10 mm scale of a nozzle in metres. That is ample for z(t) (amplitudes of mm) but
@@ -617,3 +619,101 @@ class FreeEndMotion(AnalysisBase):
             "first_trough": r.first_trough, "first_trough_time": r.first_trough_time,
             "helical_end_speed": r.helical_speed,
         }
+
+
+# ------------------------------------------------------------------------------ a scene run
+def thermo_table(log: str | pathlib.Path) -> dict[str, np.ndarray]:
+    """The thermo columns of the last run in a LAMMPS log file, by column name
+    (``lammps.formats.LogFile``). A run cut before its end (an interrupted run: no ``Loop time``
+    line after its last thermo line) is read up to its last complete line."""
+    import tempfile
+
+    from lammps.formats import LogFile
+
+    log = pathlib.Path(log)
+    text = log.read_text(errors="replace")
+    heads = list(re.finditer(r"^\s*Step\s", text, re.M))
+    if not heads:
+        return {}
+    if "\nLoop time of" in text[heads[-1].start():]:
+        runs = LogFile(str(log)).runs
+    else:       # LogFile keeps a run at its end line: give the cut run one
+        with tempfile.TemporaryDirectory() as tmp:
+            closed = pathlib.Path(tmp) / log.name
+            closed.write_text(text[:text.rfind("\n") + 1] + "Loop time of (run cut)\n")
+            runs = LogFile(str(closed)).runs
+    return {name: np.asarray(values, float) for name, values in runs[-1].items()}
+
+
+def _last(thermo: dict[str, np.ndarray], column: str) -> int | None:
+    """The last value of a count column of the thermo table, or None without that column."""
+    return int(thermo[column][-1]) if column in thermo else None
+
+
+def spindle_entry_time(res, nozzle) -> float | None:
+    """Time from which on the free end stays inside the hollow spindle's bore (below its tip
+    face, within the bore radius) to the end of the run; None if it is not there at the end
+    (:func:`bore_entry_time`)."""
+    return bore_entry_time(res.time, res.axial, res.radius, -nozzle.H * 1e-3, nozzle.bore_diameter / 2 * 1e-3)
+
+
+def analyse(folder: str | pathlib.Path, plots: bool = True) -> tuple[FreeEndMotion, dict]:
+    """Analyse a run scene folder: the free end's motion, plots (``plots/*.png``) and the numbers."""
+    from . import geometry, outputs, plot
+    from .lmp_input import WALLS
+
+    folder = pathlib.Path(folder)
+    u, info = load_scene(folder)
+    sc = info["scene"]
+    fe = FreeEndMotion(u.atoms, end_id=info["fiber"]["free_end_id"], draw_speed=sc["draw_speed"],
+                       keep_frames=True).run()
+    res = fe.results
+    nozzle = geometry.Nozzle(**info["nozzle"])
+    log = folder / info["files"]["log"]
+    thermo = thermo_table(log) if log.is_file() else {}
+    status = run_status(u, info, log)
+    entry = spindle_entry_time(res, nozzle)
+    if not status["complete"]:
+        warnings.warn(f"{folder}: incomplete run ({status['incomplete_reason']}): the results cover the "
+                      f"{status['simulated_interval_s'] * 1e3:.4g} ms in the dump, not the planned "
+                      f"{status['planned_interval_s'] * 1e3:.4g} ms", stacklevel=2)
+    out = {
+        "condition": info["condition"],
+        "complete": status["complete"],
+        "incomplete_reason": status["incomplete_reason"],
+        "simulated_interval_s": status["simulated_interval_s"],     # what the dump holds
+        "timestep_s": info["run"]["dt"],
+        "steps": status["steps"],
+        "planned_interval_s": status["planned_interval_s"],
+        "planned_steps": status["planned_steps"],
+        "frames": status["frames"],
+        "beads": info["fiber"]["beads"],
+        "fiber_length_m": info["fiber"]["length"],
+        "fiber_mass_kg": info["fiber"]["mass"],
+        "twist_cycles": int(res.n_cycles),
+        "turns_about_axis": res.turns_total,
+        "max_end_speed_m_s": res.max_speed,
+        "time_of_max_end_speed_s": res.time_max_speed,
+        "end_enters_spindle_s": entry,
+        # the seed counts the twists before the end enters the spindle (Fig. 14, c-g)
+        "twist_cycles_before_bore": int(res.n_cycles if entry is None else np.sum(res.cycles["end"] <= entry)),
+        "wall_impacts": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts_total")),
+        "wall_impacts_housing": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts", 0, len(WALLS))),
+        "wall_impacts_spindle": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts", 1, len(WALLS))),
+        "max_bead_reynolds": (float(thermo[re_col].max())
+                              if (re_col := outputs.ref("drag", "cfd/drag", "max_reynolds")) in thermo else None),
+        "wall_contact": wall_contact(u, nozzle, end_id=info["fiber"]["free_end_id"], frames=res.frames),
+        "field": info["field"]["kind"],
+        "free_end": fe.summary(),
+    }
+    if plots:
+        pdir = folder / "plots"
+        pdir.mkdir(exist_ok=True)
+        label = f"condition {info['condition']}"
+        out["plots"] = [str(p) for p in (
+            plot.end_displacement(res, pdir / "end_z.png", title=f"Free end z(t), {label}"),
+            plot.end_velocity(res, pdir / "end_velocity.png"),
+            plot.wrap_angles(res, pdir / "wrap_angles.png"),
+            plot.snapshots(u, nozzle, pdir / "snapshots.png", end_res=res),
+        )]
+    return fe, out

@@ -5,108 +5,9 @@ from __future__ import annotations
 
 import json
 import pathlib
-import re
 import time
-import warnings
 
-import numpy as np
-
-from . import analysis, geometry, outputs, plot, scene, vtkout
-
-
-def thermo_table(log: str | pathlib.Path) -> dict[str, np.ndarray]:
-    """The thermo columns of the (last) run in a LAMMPS log file, by column name."""
-    lines = pathlib.Path(log).read_text().splitlines()
-    head, rows, reading = None, [], False
-    for line in lines:
-        if re.match(r"^\s*Step\s", line):          # a run's thermo header: start its table afresh
-            head, rows, reading = line.split(), [], True
-        elif reading:
-            if line.startswith("Loop time"):         # end of this run's table; a later run may follow
-                reading = False
-                continue
-            parts = line.split()
-            if len(parts) == len(head):
-                try:
-                    rows.append([float(p) for p in parts])
-                except ValueError:
-                    pass
-    if head is None:
-        return {}
-    arr = np.array(rows, float).reshape(-1, len(head))
-    return {name: arr[:, k] for k, name in enumerate(head)}
-
-
-def _last(thermo: dict[str, np.ndarray], column: str) -> int | None:
-    """The last value of a count column of the thermo table, or None without that column."""
-    return int(thermo[column][-1]) if column in thermo else None
-
-
-def spindle_entry_time(res, nozzle) -> float | None:
-    """Time from which on the free end stays inside the hollow spindle's bore (below its tip
-    face, within the bore radius) to the end of the run; None if it is not there at the end
-    (:func:`vortexfiber.analysis.bore_entry_time`)."""
-    return analysis.bore_entry_time(res.time, res.axial, res.radius, -nozzle.H * scene.MM,
-                                    nozzle.bore_diameter / 2 * scene.MM)
-
-
-def analyse(folder: str | pathlib.Path, plots: bool = True) -> tuple[analysis.FreeEndMotion, dict]:
-    """Analyse a run scene folder: the free end's motion, plots (``plots/*.png``) and the numbers."""
-    folder = pathlib.Path(folder)
-    u, info = analysis.load_scene(folder)
-    sc = info["scene"]
-    fe = analysis.FreeEndMotion(u.atoms, end_id=info["fiber"]["free_end_id"], draw_speed=sc["draw_speed"],
-                                keep_frames=True).run()
-    res = fe.results
-    nozzle = geometry.Nozzle(**info["nozzle"])
-    log = folder / info["files"]["log"]
-    thermo = thermo_table(log) if log.is_file() else {}
-    status = analysis.run_status(u, info, log)
-    entry = spindle_entry_time(res, nozzle)
-    if not status["complete"]:
-        warnings.warn(f"{folder}: incomplete run ({status['incomplete_reason']}): the results cover the "
-                      f"{status['simulated_interval_s'] * 1e3:.4g} ms in the dump, not the planned "
-                      f"{status['planned_interval_s'] * 1e3:.4g} ms", stacklevel=2)
-    out = {
-        "condition": info["condition"],
-        "complete": status["complete"],
-        "incomplete_reason": status["incomplete_reason"],
-        "simulated_interval_s": status["simulated_interval_s"],     # what the dump holds
-        "timestep_s": info["run"]["dt"],
-        "steps": status["steps"],
-        "planned_interval_s": status["planned_interval_s"],
-        "planned_steps": status["planned_steps"],
-        "frames": status["frames"],
-        "beads": info["fiber"]["beads"],
-        "fiber_length_m": info["fiber"]["length"],
-        "fiber_mass_kg": info["fiber"]["mass"],
-        "twist_cycles": int(res.n_cycles),
-        "turns_about_axis": res.turns_total,
-        "max_end_speed_m_s": res.max_speed,
-        "time_of_max_end_speed_s": res.time_max_speed,
-        "end_enters_spindle_s": entry,
-        # the seed counts the twists before the end enters the spindle (Fig. 14, c-g)
-        "twist_cycles_before_bore": int(res.n_cycles if entry is None else np.sum(res.cycles["end"] <= entry)),
-        "wall_impacts": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts_total")),
-        "wall_impacts_housing": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts", 0, len(scene.WALLS))),
-        "wall_impacts_spindle": _last(thermo, outputs.ref("wall", "wall/mesh", "impacts", 1, len(scene.WALLS))),
-        "max_bead_reynolds": (float(thermo[re_col].max())
-                              if (re_col := outputs.ref("drag", "cfd/drag", "max_reynolds")) in thermo else None),
-        "wall_contact": analysis.wall_contact(u, nozzle, end_id=info["fiber"]["free_end_id"], frames=res.frames),
-        "field": info["field"]["kind"],
-        "free_end": fe.summary(),
-    }
-    if plots:
-        pdir = folder / "plots"
-        pdir.mkdir(exist_ok=True)
-        label = f"condition {info['condition']}"
-        out["plots"] = [str(p) for p in (
-            plot.end_displacement(res, pdir / "end_z.png", title=f"Free end z(t), {label}"),
-            plot.end_velocity(res, pdir / "end_velocity.png"),
-            plot.wrap_angles(res, pdir / "wrap_angles.png"),
-            plot.snapshots(u, nozzle, pdir / "snapshots.png", end_res=res),
-        )]
-    return fe, out
+from . import analysis, scene, vtkout
 
 
 def _text(s: dict) -> str:
@@ -184,7 +85,7 @@ def run_demo(out: pathlib.Path | str = "vortexfiber-demo", condition: str = "B",
               f"{info['run']['nsteps']} steps; running LAMMPS (log: {files.log}) ...", flush=True)
     scene.run(files, paraview=False, progress=progress)
     t2 = time.perf_counter()
-    _, summary = analyse(out)
+    _, summary = analysis.analyse(out)
     t3 = time.perf_counter()
     vtkout.write_scene(out, force=True)          # paraview/: fibers over time, walls, field
     t4 = time.perf_counter()

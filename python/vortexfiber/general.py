@@ -1,6 +1,7 @@
 """A general scene (docs/scene.md): walls, a flow field, fibers with materials and held ends,
-gravity, a time step and outputs, written as one readable LAMMPS input with its data file, field
-grid and wall STLs. The same scene is a TOML file (:mod:`vortexfiber.scenefile`,
+gravity, a time step and outputs, written as one readable LAMMPS input (its text:
+:mod:`vortexfiber.lmp_input`) with its data file, field grid and wall STLs, and run
+(:class:`SceneFiles`). The same scene is a TOML file (:mod:`vortexfiber.scenefile`,
 ``python -m vortexfiber run-scene FILE``).
 
 Everything is checked before LAMMPS starts: files, materials, and that no bead starts inside or
@@ -10,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import pathlib
 from dataclasses import asdict, dataclass
 from dataclasses import field as dc_field
@@ -19,11 +21,11 @@ import numpy as np
 
 from . import _styles
 from . import fiber as vf_fiber
-from . import geometry, materials, stl
+from . import geometry, materials, outputs, stl
 from .field import AIR_DENSITY, AIR_VISCOSITY, from_function
 from .field.grid import Grid
-from .scene import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, check_folder, clear_outputs
-from .scene_input import SceneFiles, input_text, plan
+from .lmp_input import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, input_text, plan
+from .scene import check_folder, clear_outputs
 
 UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
 OUTSIDE = ("error", "still", "free")
@@ -668,3 +670,61 @@ class Scene:
         :mod:`vortexfiber.progress`."""
         return self.write(out or f"{self.name}-run", force).run(nsteps=nsteps, nprocs=nprocs, screen=screen,
                                                                 progress=progress)
+
+
+@dataclass
+class SceneFiles:
+    """A written general scene."""
+
+    folder: pathlib.Path
+    input: pathlib.Path
+    data: pathlib.Path
+    meta: pathlib.Path
+
+    def info(self) -> dict:
+        return json.loads(self.meta.read_text())
+
+    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False, progress=None) -> dict:
+        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun). ``progress``: the
+        progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
+        from . import progress as vf_progress, run as vf_run
+
+        info = self.info()
+        var = {} if nsteps is None else {"nsteps": int(nsteps)}
+        display = vf_progress.for_run(False if screen else progress,
+                                      info["run"]["nsteps"] if nsteps is None else nsteps, info["run"]["dt"],
+                                      info["name"])
+        values: dict[str, float] = {}
+        if nprocs == 1:
+            cwd = os.getcwd()
+            os.chdir(self.folder)       # the input names its files relative to its folder
+            lmp = vf_run.lammps_with_plugin(screen=screen, log="log.lammps", extra_args=("-nonbuf",) if display else ())
+            try:
+                for k, v in var.items():
+                    lmp.command(f"variable {k} index {v}")
+                with vf_progress.following("log.lammps", display):
+                    lmp.file("in.scene")
+                step = int(lmp.get_thermo("step"))
+                for label, o in info["outputs"].items():
+                    values[label] = outputs.extract(lmp, o["fix"], o["style"], o["name"], o["wall"], o["n_walls"])
+            finally:
+                lmp.close()
+                os.chdir(cwd)
+        else:
+            from .analysis import thermo_table
+
+            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder, progress=display)
+            table = thermo_table(self.folder / "log.lammps")
+            step = int(table["Step"][-1])
+            values = {label: float(table[o["ref"]][-1]) for label, o in info["outputs"].items()}
+        ids, x, v = _read_final(self.folder / "final.dump")
+        return {"ids": ids, "x": x, "v": v, "step": step, "outputs": values, "info": info}
+
+
+def _read_final(path: pathlib.Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    lines = path.read_text().splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
+    cols = lines[k].split()[2:]
+    a = np.array([[float(t) for t in ln.split()] for ln in lines[k + 1:] if ln.strip()])
+    c = {n: i for i, n in enumerate(cols)}
+    return (a[:, c["id"]].astype(int), a[:, [c["x"], c["y"], c["z"]]], a[:, [c["vx"], c["vy"], c["vz"]]])

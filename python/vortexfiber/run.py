@@ -14,7 +14,7 @@ from ._lammps_hook import preload_mpi
 from .progress import RunProgress, run_process
 
 
-def lammps(screen: bool = False, log: str | None = None, extra_args: Sequence[str] = ()):
+def lammps_with_plugin(screen: bool = False, log: str | None = None, extra_args: Sequence[str] = ()):
     """A ``lammps.lammps`` instance with the vortexfiber styles loaded."""
     preload_mpi()
     import lammps as _lammps

@@ -33,7 +33,7 @@ from typing import Iterable
 import numpy as np
 
 from . import geometry, plot, progress as vf_progress, scene, stats
-from .demo import analyse
+from .analysis import analyse
 from .run import run_script
 
 
@@ -128,7 +128,7 @@ def check_sweep(out: str | pathlib.Path, conditions: Iterable[str], jobs: int, f
 
 
 def observables(s: dict) -> dict[str, float | None]:
-    """The scalar observables of one analysed run (a :func:`vortexfiber.demo.analyse` summary)
+    """The scalar observables of one analysed run (a :func:`vortexfiber.analysis.analyse` summary)
     in SI units (None where undefined, e.g. no twist cycle)."""
     fe = s["free_end"]
     amp = fe["cycles"]["amplitude"]
@@ -205,7 +205,7 @@ def separation_lines(ens: dict, n: int) -> list[str]:
 
 
 def _analyse(folder: pathlib.Path, plots: bool):
-    """:func:`vortexfiber.demo.analyse` of one run in a worker process: its results (without the
+    """:func:`vortexfiber.analysis.analyse` of one run in a worker process: its results (without the
     kept frames) and summary."""
     fe, s = analyse(folder, plots=plots)
     res = fe.results

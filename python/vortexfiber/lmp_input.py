@@ -1,19 +1,123 @@
-"""The LAMMPS input of a general scene (:mod:`vortexfiber.general`, docs/scene.md): its groups,
-fixes and named output columns (:func:`plan`), the input text (:func:`input_text`) and the
-written scene's run (:class:`SceneFiles`)."""
+"""The LAMMPS inputs the scenes write: the values of the fix beadrod guards, the dump columns, the
+nozzle scene's input (:func:`nozzle_input`, the text of ``input_scripts/in.nozzle``) and a general
+scene's (:func:`plan` of its groups, fixes and named output columns, :func:`input_text`)."""
 from __future__ import annotations
-
-import json
-import os
-import pathlib
-from dataclasses import dataclass
 
 import numpy as np
 
 from . import materials, outputs
-from .scene import DUMP_COLUMNS
+
+# Estimate of fix beadrod's accepted step for the scene's fiber (cotton, nu = 0), in units of
+# l sqrt(rho/E) (l the rod length). The fix accepts up to 0.9 x the stable step of the axial
+# mode, 0.896 l sqrt(rho/E) = 39.3 ns for the seed's 0.1 mm rods (its f_br[5];
+# docs/fix_beadrod.md); the estimate stays 5 % below that.
+STABLE_STEP_FACTOR = 0.85
+# Guards of the scene (fix beadrod strain/max and speed/max; docs/nozzle_scene.md): a run that
+# goes unstable stops with an error instead of finishing. A normal run of condition B reaches
+# 2.2 % rod strain and 129 m/s (gas at most 87 m/s on the surrogate); 1000 m/s is about three
+# times the speed of sound, which no air flow in the nozzle gives a fiber.
+STRAIN_LIMIT = 0.05
+SPEED_LIMIT = 1000.0
+# the per-bead columns of the scenes' trajectory dumps
+DUMP_COLUMNS = "id mol type diameter mass x y z vx vy vz omegax omegay omegaz fx fy fz"
 
 
+# ------------------------------------------------------------------------------ the nozzle scene
+# the fix outputs in the thermo columns (vortexfiber.outputs; walls: 0 housing, 1 spindle)
+WALLS = ("housing", "spindle")
+THERMO_OUTPUTS = " ".join(
+    [outputs.ref("br", "beadrod", n) for n in ("energy", "dt_stable", "dt_stable_bending")]
+    + [outputs.ref("drag", "cfd/drag", n) for n in ("force_x", "force_y", "force_z", "max_reynolds")]
+    + [outputs.ref("wall", "wall/mesh", "impacts_total")]
+    + [outputs.ref("wall", "wall/mesh", "impacts", w, len(WALLS)) for w in range(len(WALLS))])
+# the index variables of the input and what they set
+NOZZLE_VARIABLES = {
+    "data": "fiber data file (atom_style bpm/sphere), bead 1 = head, last bead = free end",
+    "field": "field grid for fix cfd/drag (default: the nozzle surrogate, NOT CFD)",
+    "meshdir": "folder with housing.stl and spindle.stl (mm)",
+    "dumpfile": "trajectory (custom dump, MDAnalysis format LAMMPSDUMP)",
+    "dt": "time step (s); fix beadrod stops if it is above the stable step",
+    "nsteps": "steps to run",
+    "dumpevery": "steps between dump frames",
+    "thermoevery": "steps between thermo lines",
+    "nhead": "beads 1..nhead: the head, drawn with the yarn (fix move)",
+    "vdraw": "drawing speed (m/s) along -y",
+    "g": "gravity (m/s^2) along -y",
+    "E": "fiber Young's modulus (Pa)",
+    "nu": "fiber Poisson's ratio",
+    "drag": "fix cfd/drag law (paper = seed eq. 26-29, for Re_p ~ 20)",
+    "torque": "rotational drag torque (seed eq. 30)",
+    "friction": "fiber-wall Coulomb friction",
+    "wallmodel": "fix wall/mesh model (impulse or hertz)",
+    "dtcheck": "fix beadrod dtcheck (error, warn, auto)",
+    "cutoff": "ghost cutoff, > 1.2 x rod length (fix beadrod); the neighbor skin is half of it",
+    "strainmax": "rod strain that stops the run as unstable (fix beadrod strain/max; none: off)",
+    "vmax": "bead speed (m/s) that stops the run as unstable (fix beadrod speed/max; none: off)",
+}
+
+NOZZLE_BODY = """
+units si
+atom_style bpm/sphere
+atom_modify map array
+boundary f m f
+comm_modify cutoff ${cutoff} vel yes
+read_data ${data}
+bond_style zero
+bond_coeff *
+neighbor $(v_cutoff/2) nsq
+
+group head id 1:${nhead}
+group free subtract all head
+variable nend equal count(all)
+variable endx equal x[${nend}]
+variable endy equal y[${nend}]
+variable endz equal z[${nend}]
+variable endv equal sqrt(vx[${nend}]^2+vy[${nend}]^2+vz[${nend}]^2)
+
+# elastic bead-rod fiber on all beads; the head beads are moved with the yarn, the rest integrated
+fix br all beadrod ${E} nu ${nu} dtcheck ${dtcheck} strain/max ${strainmax} speed/max ${vmax}
+fix draw head move linear 0.0 $(-v_vdraw) 0.0
+fix nve free nve/bpm/sphere
+fix grav free gravity ${g} vector 0 -1 0
+fix drag free cfd/drag ${field} drag ${drag} torque ${torque} outside still
+fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm model ${wallmodel} friction ${friction}
+
+dump traj all custom ${dumpevery} ${dumpfile} DUMP_COLUMNS
+dump_modify traj sort id format float %.9g
+timestep ${dt}
+thermo_style custom step time THERMO_OUTPUTS v_endx v_endy v_endz v_endv
+thermo_modify format float %.6g norm no
+thermo ${thermoevery}
+run ${nsteps}
+print "NOZZLE_SCENE_DONE steps ${nsteps} impacts $(f_wall) free end at $(v_endx:%.6g) $(v_endy:%.6g) $(v_endz:%.6g) m"
+""".replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS)
+
+
+NOZZLE_DRAG = "fix drag free cfd/drag ${field} drag ${drag} torque ${torque} outside still"
+
+
+def nozzle_input(values: dict[str, object], drag_extra: str = "") -> str:
+    """The nozzle scene's input with ``values`` (one for each of :data:`NOZZLE_VARIABLES`) as the
+    defaults of its ``index`` variables (``-var NAME VALUE`` on the lmp command line still
+    overrides them); ``drag_extra``: keywords appended to the fix cfd/drag line."""
+    head = [
+        "# Fiber in a vortex-spinning nozzle (seed sections 2.4, 3.2; docs/nozzle_scene.md).",
+        "# Written by vortexfiber.scene; make the data file, field grid and walls it reads with",
+        "#   python -m vortexfiber scene --condition B --out run_B",
+        "# then: cd run_B && lmp -in in.nozzle            (or -var NAME VALUE to change a default)",
+        "# The vortexfiber plug-in is autoloaded by the lmp of the installed package.",
+    ]
+    width = max(len(f"variable {k} index {v}") for k, v in values.items())
+    for k in NOZZLE_VARIABLES:
+        line = f"variable {k} index {values[k]}"
+        head.append(f"{line:<{width}}  # {NOZZLE_VARIABLES[k]}")
+    text = "\n".join(head) + "\n" + NOZZLE_BODY
+    if drag_extra.strip():
+        text = text.replace(NOZZLE_DRAG, f"{NOZZLE_DRAG} {drag_extra.strip()}")
+    return text
+
+
+# ------------------------------------------------------------------------------ a general scene
 def plan(sc, fibers, mat_list, mat_names, sets) -> dict:
     """Groups, fixes and output columns of the input."""
     first_id, held, ident = [], [], 1
@@ -183,61 +287,3 @@ def input_text(sc, lay: dict, fibers, mat_list, mat_names, dt: float, nsteps: in
           "write_dump all custom final.dump id mol x y z vx vy vz modify sort id format float %.17g",
           'print "SCENE_DONE steps ${nsteps}"']
     return "\n".join(L) + "\n"
-
-
-@dataclass
-class SceneFiles:
-    """A written general scene."""
-
-    folder: pathlib.Path
-    input: pathlib.Path
-    data: pathlib.Path
-    meta: pathlib.Path
-
-    def info(self) -> dict:
-        return json.loads(self.meta.read_text())
-
-    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False, progress=None) -> dict:
-        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun). ``progress``: the
-        progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
-        from . import progress as vf_progress, run as vf_run
-
-        info = self.info()
-        var = {} if nsteps is None else {"nsteps": int(nsteps)}
-        display = vf_progress.for_run(False if screen else progress,
-                                      info["run"]["nsteps"] if nsteps is None else nsteps, info["run"]["dt"],
-                                      info["name"])
-        values: dict[str, float] = {}
-        if nprocs == 1:
-            cwd = os.getcwd()
-            os.chdir(self.folder)       # the input names its files relative to its folder
-            lmp = vf_run.lammps(screen=screen, log="log.lammps", extra_args=("-nonbuf",) if display else ())
-            try:
-                for k, v in var.items():
-                    lmp.command(f"variable {k} index {v}")
-                with vf_progress.following("log.lammps", display):
-                    lmp.file("in.scene")
-                step = int(lmp.get_thermo("step"))
-                for label, o in info["outputs"].items():
-                    values[label] = outputs.extract(lmp, o["fix"], o["style"], o["name"], o["wall"], o["n_walls"])
-            finally:
-                lmp.close()
-                os.chdir(cwd)
-        else:
-            from .demo import thermo_table
-
-            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder, progress=display)
-            table = thermo_table(self.folder / "log.lammps")
-            step = int(table["Step"][-1])
-            values = {label: float(table[o["ref"]][-1]) for label, o in info["outputs"].items()}
-        ids, x, v = _read_final(self.folder / "final.dump")
-        return {"ids": ids, "x": x, "v": v, "step": step, "outputs": values, "info": info}
-
-
-def _read_final(path: pathlib.Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    lines = path.read_text().splitlines()
-    k = next(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
-    cols = lines[k].split()[2:]
-    a = np.array([[float(t) for t in ln.split()] for ln in lines[k + 1:] if ln.strip()])
-    c = {n: i for i, n in enumerate(cols)}
-    return (a[:, c["id"]].astype(int), a[:, [c["x"], c["y"], c["z"]]], a[:, [c["vx"], c["vy"], c["vz"]]])
