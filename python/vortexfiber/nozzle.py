@@ -25,8 +25,10 @@ from . import geometry
 from .field import AIR_DENSITY, AIR_VISCOSITY, NozzleSurrogate, from_function
 from .field.grid import Grid
 from .lmp_input import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, nozzle_input
+from .materials import COTTON
 
 MM = 1e-3
+
 # Speed/accuracy presets (--preset; measured on condition B's CFD field, 8 realisations each:
 # docs/performance.md, "The speed/accuracy trade"): scene parameters that override the defaults.
 # fast: 52 rods, 0.38x the LAMMPS time; its first amplitude is 0.28 mm (23 %) smaller, about 3
@@ -120,7 +122,7 @@ def nozzle_field(nozzle: geometry.Nozzle, spacing: float = 2e-4, **params) -> Gr
 # ------------------------------------------------------------------------------ the fiber
 def initial_fiber(nozzle: geometry.Nozzle, length: float = 10.5e-3, rod_length: float = 1e-4,
                   tail_depth: float = 0.5e-3, head_depth: float = 1.5e-3, azimuth: float = 225.0,
-                  diameter: float = vf_fiber.COTTON_DIAMETER, density: float = vf_fiber.COTTON_DENSITY,
+                  diameter: float = COTTON.diameter, density: float = COTTON.density,
                   wall_clearance: float = 0.4e-3) -> vf_fiber.Fiber:
     """The seed's fiber at t = 0 (section 2.4): head ``head_depth`` below the spindle tip face on
     the axis, tail ``tail_depth`` below the top of the fiber inlet channel on the axis.
@@ -202,11 +204,11 @@ class NozzleScene:
     condition: str = "B"
     nozzle: geometry.Nozzle | None = None     # default: geometry.condition(condition)
     fiber_length: float = 10.5e-3             # seed section 2.4
-    fiber_diameter: float = vf_fiber.COTTON_DIAMETER
-    fiber_density: float = vf_fiber.COTTON_DENSITY
+    fiber_diameter: float = COTTON.diameter
+    fiber_density: float = COTTON.density
     rod_length: float = 1e-4                  # seed section 3.1.2
-    youngs: float = vf_fiber.COTTON_MODULUS   # Table 1
-    poisson: float = 0.0
+    youngs: float = COTTON.youngs             # Table 1
+    poisson: float = COTTON.poisson
     tail_depth: float = 0.5e-3                # tail below the top of the fiber inlet
     head_depth: float = 1.5e-3                # head below the spindle tip face
     held_length: float | None = None          # head part drawn with the yarn (default: head_depth)
