@@ -243,15 +243,6 @@ void FieldGrid::read_vtk(const std::string &filename)
   if (!has_omega) derive_omega();
 }
 
-void FieldGrid::set(const int dims[3], const double org[3], const double h[3],
-                    const std::vector<double> &velocity)
-{
-  for (int d = 0; d < 3; d++) { n[d] = dims[d]; origin[d] = org[d]; spacing[d] = h[d]; }
-  if ((long) velocity.size() != 3 * npoints()) throw std::runtime_error("field grid: bad size");
-  vel = velocity;
-  derive_omega();
-}
-
 void FieldGrid::check_turbulence() const
 {
   for (int a = 0; a < 2; a++) {
@@ -273,15 +264,6 @@ void FieldGrid::check_turbulence() const
       }
     }
   }
-}
-
-void FieldGrid::set_turbulence(const std::vector<double> &k, const std::vector<double> &epsilon)
-{
-  if ((long) k.size() != npoints() || (long) epsilon.size() != npoints())
-    throw std::runtime_error("field grid: bad size of k or epsilon");
-  tke = k;
-  eps = epsilon;
-  has_k = has_epsilon = keep_turbulence = true;
 }
 
 void FieldGrid::derive_omega()

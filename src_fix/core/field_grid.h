@@ -31,17 +31,12 @@ class FieldGrid {
   // Read a file; throws std::runtime_error naming the file and the problem (missing file, bad
   // header, wrong array size, truncated data, NaN/Inf value, missing velocity).
   void read_vtk(const std::string &filename);
-  // Fill the grid from arrays (for tests and other engines); values point-major, x fastest.
-  void set(const int dims[3], const double org[3], const double h[3],
-           const std::vector<double> &velocity);
   // Omega = curl(u)/2 by second-order finite differences (one-sided at the grid faces).
   void derive_omega();
   // With k and epsilon kept: throws std::runtime_error naming the file when either array is
   // missing, when k < 0 anywhere, or when epsilon <= 0 at a fluid point (mask >= 0.5; epsilon
   // < 0 anywhere). The first bad grid point (i, j, k) is named.
   void check_turbulence() const;
-  // Fill k and epsilon from arrays (tests, other engines); point-major, x fastest.
-  void set_turbulence(const std::vector<double> &k, const std::vector<double> &epsilon);
 
   // Trilinear interpolation at x. Returns false (and leaves s untouched) when x lies outside
   // the grid's bounding box [origin, origin + (n-1) h] (a relative tolerance 1e-9 h applies).

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,19 +41,38 @@ void field_at(const double x[3], double u[3], bool trilinear_term)
   }
 }
 
+// big-endian bytes of a double
+void put_be(std::ofstream &out, double v)
+{
+  uint64_t w;
+  std::memcpy(&w, &v, 8);
+  for (int b = 7; b >= 0; b--) out.put((char) ((w >> (8 * b)) & 0xff));
+}
+
+// the grid of field_at, written as a legacy VTK file (big-endian doubles) and read back
 FieldGrid make_grid(bool trilinear_term, const int dims[3], const double org[3], const double h[3])
 {
-  std::vector<double> vel;
-  for (int k = 0; k < dims[2]; k++)
-    for (int j = 0; j < dims[1]; j++)
-      for (int i = 0; i < dims[0]; i++) {
-        const double x[3] = {org[0] + i * h[0], org[1] + j * h[1], org[2] + k * h[2]};
-        double u[3];
-        field_at(x, u, trilinear_term);
-        for (double c : u) vel.push_back(c);
-      }
+  const std::string path = "core_test_sampling.vtk";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << std::setprecision(17) << "# vtk DataFile Version 3.0\nsampling test\nBINARY\n"
+        << "DATASET STRUCTURED_POINTS\nDIMENSIONS " << dims[0] << " " << dims[1] << " " << dims[2]
+        << "\nORIGIN " << org[0] << " " << org[1] << " " << org[2] << "\nSPACING " << h[0] << " "
+        << h[1] << " " << h[2] << "\nPOINT_DATA " << dims[0] * dims[1] * dims[2]
+        << "\nVECTORS velocity double\n";
+    for (int k = 0; k < dims[2]; k++)
+      for (int j = 0; j < dims[1]; j++)
+        for (int i = 0; i < dims[0]; i++) {
+          const double x[3] = {org[0] + i * h[0], org[1] + j * h[1], org[2] + k * h[2]};
+          double u[3];
+          field_at(x, u, trilinear_term);
+          for (double c : u) put_be(out, c);
+        }
+    out << "\n";
+  }
   FieldGrid g;
-  g.set(dims, org, h, vel);
+  g.read_vtk(path);
+  std::remove(path.c_str());
   return g;
 }
 
@@ -89,13 +109,6 @@ void test_sampling()
   }
 }
 
-// big-endian bytes of a double
-void put_be(std::ofstream &out, double v)
-{
-  uint64_t w;
-  std::memcpy(&w, &v, 8);
-  for (int b = 7; b >= 0; b--) out.put((char) ((w >> (8 * b)) & 0xff));
-}
 void put_le(std::ofstream &out, double v)
 {
   uint64_t w;
