@@ -56,7 +56,7 @@ double contact_slip(double R, const double n[3], const double v[3], const double
 ImpactResult impact(double m, double R, double I, const double n[3], double v[3], double w[3],
                     double en, double friction)
 {
-  ImpactResult res{{0, 0, 0}, 0, en};
+  ImpactResult res{{0, 0, 0}, 0};
   const double vn = dot3(v, n);
   if (vn >= 0.0) return res;
   const double Jn = -(1.0 + en) * m * vn;    // eq. 33

@@ -47,7 +47,6 @@ double contact_slip(double R, const double n[3], const double v[3], const double
 struct ImpactResult {
   double J[3];     // impulse given to the bead (the wall gets -J)
   int sliding;     // 1 = sliding (Coulomb), 0 = sticking (rolling without slip)
-  double en;       // normal restitution used
 };
 
 // Instantaneous impact of a sphere (mass m, radius R, inertia I) with a wall of unit normal n
