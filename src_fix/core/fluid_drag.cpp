@@ -60,8 +60,8 @@ double cotton_cd(double Re)
 }
 
 // ---------------------------------------------------------------------------- fiber laws
-// A fiber law is a class with the gains of F = k_n V_n + k_t V_t (and the stiffness, and the
-// equivalent coefficients cd = C_Dn, C_Dt when asked) and the traits the fix needs; fiber_force
+// A fiber law is a class with the gains of F = k_n V_n + k_t V_t (and the stiffness when
+// asked) and the traits the fix needs; fiber_force
 // below does the rest. `linear`: the gains do not depend on |V| and are evaluated at V = 0 too
 // (a stiffness at rest); otherwise no force and no stiffness at V = 0 (C_D V -> 0).
 namespace {
@@ -74,23 +74,18 @@ struct FiberState {
 // slender-body resistive force theory per unit length, with the end constants cn, ct
 // (0 for leading order); Lf = 2 l_s
 inline void slender_gains(const FiberState &s, double cn, double ct, double &kn, double &kt,
-                          double *cd, double *stiff)
+                          double *stiff)
 {
   const double lg = std::log(s.Lf / s.D);
   kn = 4.0 * PI * s.mu * s.l / (lg + cn);
   kt = 2.0 * PI * s.mu * s.l / (lg + ct);
   if (stiff) *stiff = std::max(kn, kt);    // linear in V: the Jacobian is kn, kt itself
-  if (cd && s.V != 0.0 && s.rho > 0.0) {
-    cd[0] = kn / (0.5 * s.rho * s.D * s.l * s.V);
-    cd[1] = kt / (0.5 * s.rho * s.D * s.l * s.V);
-  }
 }
 
 // F = 1/2 rho C D l |V| V_{n,t} (seed eq. 26-27); stiffness (1 + slope) max(kn, kt)
 inline void drag_gains(const FiberState &s, double cdn, double cdt, double slope, double &kn,
-                       double &kt, double *cd, double *stiff)
+                       double &kt, double *stiff)
 {
-  if (cd) { cd[0] = cdn; cd[1] = cdt; }
   kn = 0.5 * s.rho * cdn * s.D * s.l * s.V;
   kt = 0.5 * s.rho * cdt * s.D * s.l * s.V;
   if (stiff) *stiff = (1.0 + slope) * std::max(kn, kt);
@@ -99,59 +94,58 @@ inline void drag_gains(const FiberState &s, double cdn, double cdt, double slope
 struct PaperDrag {
   static constexpr double re_lo = 1e-3, re_hi = 1e3;    // where eq. 28-29 are checked
   static constexpr bool linear = false, slender = false;
-  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  static void gains(const FiberState &s, double &kn, double &kt, double *stiff)
   {
     // 1 + slope: the measured bound of the Jacobian with its angular terms
     double cdn, cdt;
     paper_coefficients(std::max(s.Re, 1e-300), std::min(1.0, std::fabs(dot3(s.vrel, s.t)) / s.V),
                        cdn, cdt);
-    drag_gains(s, cdn, cdt, PAPER_STIFFNESS_FACTOR - 1.0, kn, kt, cd, stiff);
+    drag_gains(s, cdn, cdt, PAPER_STIFFNESS_FACTOR - 1.0, kn, kt, stiff);
   }
 };
 
 struct StokesDrag {
   static constexpr double re_lo = 0.0, re_hi = 1.0;    // slender-body theory, Re_p << 1
   static constexpr bool linear = true, slender = true;
-  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  static void gains(const FiberState &s, double &kn, double &kt, double *stiff)
   {
-    slender_gains(s, 0.0, 0.0, kn, kt, cd, stiff);
+    slender_gains(s, 0.0, 0.0, kn, kt, stiff);
   }
 };
 
 struct StokesRftDrag : StokesDrag {
-  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  static void gains(const FiberState &s, double &kn, double &kt, double *stiff)
   {
-    slender_gains(s, 0.5, -0.5, kn, kt, cd, stiff);
+    slender_gains(s, 0.5, -0.5, kn, kt, stiff);
   }
 };
 
 struct CottonDrag {
   static constexpr double re_lo = 0.07, re_hi = 3.0;    // the fits' data
   static constexpr bool linear = false, slender = false;
-  static void gains(const FiberState &s, double &kn, double &kt, double *cd, double *stiff)
+  static void gains(const FiberState &s, double &kn, double &kt, double *stiff)
   {
     // C_Dt = C_Dn / 2, no angular dependence; slope = d ln(C_D V) / d ln V exactly
     const double Rs = std::max(s.Re, 1e-300);
     const double cdn = cotton_cd(Rs);
-    drag_gains(s, cdn, 0.5 * cdn, 1.0 - (Rs < 0.8 ? 0.825 : 0.876), kn, kt, cd, stiff);
+    drag_gains(s, cdn, 0.5 * cdn, 1.0 - (Rs < 0.8 ? 0.825 : 0.876), kn, kt, stiff);
   }
 };
 
 template <class Law>
 double fiber_force(double rho, double mu, double D, double l, double Lf, const double vrel[3],
-                   const double t[3], double F[3], double *cd, double *stiff)
+                   const double t[3], double F[3], double *stiff)
 {
   const double V = len3(vrel);
   const double Re = bead_reynolds(rho, mu, D, vrel);
   F[0] = F[1] = F[2] = 0.0;
-  if (cd) cd[0] = cd[1] = 0.0;
   if (stiff) *stiff = 0.0;
   if (V == 0.0 && !Law::linear) return 0.0;    // C_D V -> 0 as V -> 0: no force, no stiffness
   double vt[3], vn[3];
   scale3(dot3(vrel, t), t, vt);    // V_t = (V.s) s
   sub3(vrel, vt, vn);              // V_n = V - V_t
   double kn, kt;                   // F = kn V_n + kt V_t
-  Law::gains(FiberState{rho, mu, D, l, Lf, V, Re, vrel, t}, kn, kt, cd, stiff);
+  Law::gains(FiberState{rho, mu, D, l, Lf, V, Re, vrel, t}, kn, kt, stiff);
   if (V == 0.0) return 0.0;
   for (int d = 0; d < 3; d++) F[d] = kn * vn[d] + kt * vt[d];
   return Re;
@@ -164,9 +158,8 @@ template <class Law> DragLaw fiber_law(const char *name, const char *description
 
 // the sphere law as a drag law: no axis, no carried length
 double sphere_force(double rho, double mu, double D, double, double, const double vrel[3],
-                    const double *, double F[3], double *cd, double *stiff)
+                    const double *, double F[3], double *stiff)
 {
-  if (cd) cd[0] = cd[1] = 0.0;
   if (stiff) *stiff = 0.0;
   return sphere_drag(rho, mu, D, vrel, F, stiff);
 }
@@ -251,11 +244,10 @@ const Registry<TorqueLaw> &torque_laws()
   return table;
 }
 
-void rotational_torque(const TorqueLaw &law, double rho, double mu, double D, double Re_p,
-                       const double W[3], double M[3])
+void rotational_torque(const TorqueLaw &law, double mu, double D, double Re_p, const double W[3],
+                       double M[3])
 {
   // rho/64 C_w D^5 |W| W with C_w = 64 pi / Re_w, Re_w = rho D^2 |W| / mu: pi mu D^3 W (eq. 30)
-  (void) rho;
   scale3(torque_stiffness(law, mu, D, Re_p), W, M);
 }
 

@@ -18,7 +18,7 @@ struct DragLaw {
   bool slender;               // uses ln(L_f / D): needs L_f > 2 D
   // the load of fiber_drag below (t, l, Lf unused by a law with fiber = false)
   double (*force)(double rho, double mu, double D, double l, double Lf, const double vrel[3],
-                  const double t[3], double F[3], double *cd, double *stiff);
+                  const double t[3], double F[3], double *stiff);
 };
 // paper, stokes, stokes/rft, cotton, sphere
 const Registry<DragLaw> &drag_laws();
@@ -48,16 +48,15 @@ double cotton_cd(double Re);
 
 // Drag force on the fiber length l carried by a bead with unit tangent t (eq. 26-27).
 // Lf is the fiber length for the slender-body logarithm (stokes laws only).
-// Writes the force into F and the coefficients used into cd[2] (C_Dn, C_Dt; per definition
-// F_n = 1/2 rho C_Dn D l |V| V_n) when cd is not null. Re_p is returned.
+// Writes the force into F and returns Re_p.
 // stiff (when not null): the drag stiffness, an upper bound of the spectral radius of the
 // Jacobian -dF/dv of the force with respect to the bead velocity (N s/m); the drag relaxes a
 // velocity perturbation of a bead of mass m with the time constant m / stiff.
 inline double fiber_drag(const DragLaw &law, double rho, double mu, double D, double l,
                          double Lf, const double vrel[3], const double t[3], double F[3],
-                         double *cd = nullptr, double *stiff = nullptr)
+                         double *stiff = nullptr)
 {
-  return law.force(rho, mu, D, l, Lf, vrel, t, F, cd, stiff);
+  return law.force(rho, mu, D, l, Lf, vrel, t, F, stiff);
 }
 
 // Isotropic drag of a sphere of diameter D (Schiller-Naumann, C_D = 24/Re (1 + 0.15 Re^0.687)
@@ -79,8 +78,8 @@ inline double torque_stiffness(const TorqueLaw &law, double mu, double D, double
 // Rotational drag torque (seed eq. 30, Lukerchenko): M = rho/64 C_w D^5 |W| W with
 // W = Omega_f - omega_p. STOKES: C_w = 64 pi / Re_w (M = pi mu D^3 W); LUKERCHENKO: the seed's
 // finite-Re factor (1 + 0.0044 Re_p^(1/2)) on top of it.
-void rotational_torque(const TorqueLaw &law, double rho, double mu, double D, double Re_p,
-                       const double W[3], double M[3]);
+void rotational_torque(const TorqueLaw &law, double mu, double D, double Re_p, const double W[3],
+                       double M[3]);
 
 }    // namespace vf
 

@@ -423,7 +423,7 @@ void FixCfdDrag::fluid_loads(bool advance)
         error->one(FLERR, "Fix cfd/drag drag {} needs a fiber length L_f > 2 D: bead {} has "
                           "L_f = {} m, D = {} m (check keyword length)", law->name,
                    atom->tag[i], Lf, D);
-      Re = law->force(rho, mu, D, l, Lf, vrel, t, F, nullptr, &stiff);
+      Re = law->force(rho, mu, D, l, Lf, vrel, t, F, &stiff);
     } else {
       Re = vf::sphere_drag(rho, mu, D, vrel, F, &stiff);
     }
@@ -475,7 +475,7 @@ void FixCfdDrag::fluid_loads(bool advance)
     if (torque_law->acts) {
       double W[3], M[3];
       vf::sub3(s.omega, omega[i], W);    // seed eq. 30: W = omega_i - omega_p,i
-      vf::rotational_torque(*torque_law, rho, mu, D, Re, W, M);
+      vf::rotational_torque(*torque_law, mu, D, Re, W, M);
       vf::add3(torque[i], M, torque[i]);
       for (int d = 0; d < 3; d++) total[3 + d] += M[d];
     }

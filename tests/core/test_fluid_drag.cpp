@@ -62,7 +62,7 @@ double force(const DragLaw &law, const double v[3], const double t[3], double F[
              double *stiff = nullptr)
 {
   return &law == &SPHERE ? sphere_drag(RHO, MU, D, v, F, stiff)
-                                : fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, nullptr, stiff);
+                                : fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, stiff);
 }
 
 // spectral radius of the Jacobian -dF/dv by central differences (eigenvalues of a 3x3 real
@@ -105,7 +105,7 @@ double jacobian_radius(const DragLaw &law, const double v[3], const double t[3])
 
 void test_stokes()
 {
-  double t[3], v[3], F[3], vn[3], vt[3], cdv[2], stiff;
+  double t[3], v[3], F[3], vn[3], vt[3], stiff;
   for (int rep = 0; rep < 20; rep++) {
     unit(t);
     at_angle(t, uniform(0.0, PI), uniform(1e-3, 2.0), v);
@@ -116,19 +116,16 @@ void test_stokes()
       const DragLaw &law = *lp;
       const double cn = lp == &STOKES ? 0.0 : 0.5, ct = lp == &STOKES ? 0.0 : -0.5;
       const double kn = 4.0 * PI * MU * LSEG / (lg + cn), kt = 2.0 * PI * MU * LSEG / (lg + ct);
-      const double Re = fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, cdv, &stiff);
+      const double Re = fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, &stiff);
       CHECK_REL(Re, RHO * D * len3(v) / MU, 1e-12);
       for (int d = 0; d < 3; d++) CHECK_CLOSE(F[d], kn * vn[d] + kt * vt[d], 1e-12, kn * len3(v));
       CHECK_REL(stiff, std::max(kn, kt), 1e-12);
       CHECK_REL(jacobian_radius(law, v, t), stiff, 1e-6);    // linear law: the Jacobian itself
-      // the equivalent coefficients F_n = 1/2 rho C_Dn D l |V| V_n
-      CHECK_REL(cdv[0], kn / (0.5 * RHO * D * LSEG * len3(v)), 1e-12);
-      CHECK_REL(cdv[1], kt / (0.5 * RHO * D * LSEG * len3(v)), 1e-12);
     }
   }
   // no relative velocity: no force, but the stiffness is there (linear law)
   const double zero[3] = {0, 0, 0};
-  fiber_drag(STOKES, RHO, MU, D, LSEG, LF, zero, t, F, nullptr, &stiff);
+  fiber_drag(STOKES, RHO, MU, D, LSEG, LF, zero, t, F, &stiff);
   CHECK(len3(F) == 0.0 && stiff > 0.0);
 }
 
@@ -147,7 +144,7 @@ void test_paper()
   CHECK_REL(paper_cdt(10.0, 0.0), 0.9 * std::pow(10.0, -0.316), 1e-12);
   CHECK(paper_cdn(10.0, 0.0) == 0.0);
   CHECK_ABS(paper_cdt(1.0, PI / 2), 0.0, 1e-12);
-  double t[3], v[3], F[3], vn[3], vt[3], cdv[2];
+  double t[3], v[3], F[3], vn[3], vt[3];
   for (int rep = 0; rep < 40; rep++) {
     unit(t);
     const double th = uniform(0.01, PI / 2 - 0.01), Re = std::pow(10.0, uniform(-3.0, 5.0));
@@ -155,9 +152,7 @@ void test_paper()
     // flow from either side of the rod: theta in [0, pi/2] is the acute angle
     at_angle(t, rep % 2 ? th : PI - th, V, v);
     split(v, t, vn, vt);
-    CHECK_REL(fiber_drag(PAPER, RHO, MU, D, LSEG, LF, v, t, F, cdv), Re, 1e-12);
-    CHECK_REL(cdv[0], cdn(Re, th), 1e-9);
-    CHECK_REL(cdv[1], cdt(Re, th), 1e-9);
+    CHECK_REL(fiber_drag(PAPER, RHO, MU, D, LSEG, LF, v, t, F), Re, 1e-12);
     // eq. 26-27: F_{n,t} = 1/2 rho C_{Dn,t} D l |V| V_{n,t}
     for (int d = 0; d < 3; d++)
       CHECK_CLOSE(F[d], 0.5 * RHO * D * LSEG * V * (cdn(Re, th) * vn[d] + cdt(Re, th) * vt[d]), 1e-9,
@@ -214,7 +209,8 @@ void test_stiffness()
       double Re = std::pow(10.0, uniform(lo, hi));
       if (&law == &SPHERE && std::fabs(Re - 1000.0) < 2.0) Re = 990.0;    // the switch
       if (&law == &COTTON && std::fabs(Re - 0.8) < 1e-3) Re = 0.79;
-      at_angle(t, uniform(0.02, PI - 0.02), Re * MU / (RHO * D), v);
+      const double angle = uniform(0.02, PI - 0.02);
+      at_angle(t, angle, Re * MU / (RHO * D), v);
       double F[3], stiff;
       force(law, v, t, F, &stiff);
       const double rad = jacobian_radius(law, v, t);
@@ -224,9 +220,9 @@ void test_stiffness()
       if (&law == &PAPER) {
         double vn[3], vt[3];
         split(v, t, vn, vt);
-        double cdv[2];
-        fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, cdv);
-        const double k = 0.5 * RHO * D * LSEG * len3(v) * std::max(cdv[0], cdv[1]);
+        // max(k_n, k_t) = 1/2 rho D l |V| max(C_Dn, C_Dt), theta the acute angle to the axis
+        const double th = std::min(angle, PI - angle);
+        const double k = 0.5 * RHO * D * LSEG * len3(v) * std::max(paper_cdn(Re, th), paper_cdt(Re, th));
         worst_paper = std::max(worst_paper, rad / k);
       }
       // sphere: exact, the radius is k (1 + slope) along V_rel
@@ -247,7 +243,7 @@ void test_torque()
     const double Wm = len3(W);
     // Stokes: M = pi mu D^3 W; the seed's eq. 30, M = rho/64 C_w D^5 |W| W, C_w = 64 pi / Re_w,
     // Re_w = rho D^2 |W| / mu, is the same
-    rotational_torque(T_STOKES, RHO, MU, D, 0.0, W, M);
+    rotational_torque(T_STOKES, MU, D, 0.0, W, M);
     const double Rew = RHO * D * D * Wm / MU, Cw = 64.0 * PI / Rew;
     for (int d = 0; d < 3; d++) {
       CHECK_CLOSE(M[d], PI * MU * D * D * D * W[d], 1e-12, PI * MU * D * D * D * Wm);
@@ -256,7 +252,7 @@ void test_torque()
     CHECK_REL(torque_stiffness(T_STOKES, MU, D, 0.0), PI * MU * D * D * D, 1e-14);
     // Lukerchenko: the finite-Re factor 1 + 0.0044 Re_p^(1/2)
     const double Re = uniform(0.0, 400.0);
-    rotational_torque(T_LUKERCHENKO, RHO, MU, D, Re, W, M);
+    rotational_torque(T_LUKERCHENKO, MU, D, Re, W, M);
     for (int d = 0; d < 3; d++)
       CHECK_CLOSE(M[d], PI * MU * D * D * D * (1.0 + 0.0044 * std::sqrt(Re)) * W[d], 1e-12,
                   PI * MU * D * D * D * Wm);
@@ -266,13 +262,13 @@ void test_torque()
         double Wp[3], Wn[3], Mp[3], Mn[3];
         copy3(W, Wp), copy3(W, Wn);
         Wp[c] += 1e-6 * Wm, Wn[c] -= 1e-6 * Wm;
-        rotational_torque(*law, RHO, MU, D, Re, Wp, Mp);
-        rotational_torque(*law, RHO, MU, D, Re, Wn, Mn);
+        rotational_torque(*law, MU, D, Re, Wp, Mp);
+        rotational_torque(*law, MU, D, Re, Wn, Mn);
         const double k = torque_stiffness(*law, MU, D, Re);
         for (int r = 0; r < 3; r++)
           CHECK_ABS((Mp[r] - Mn[r]) / (2e-6 * Wm), r == c ? k : 0.0, 1e-8 * k);
       }
-    rotational_torque(T_NONE, RHO, MU, D, Re, W, M);
+    rotational_torque(T_NONE, MU, D, Re, W, M);
     CHECK(len3(M) == 0.0 && torque_stiffness(T_NONE, MU, D, Re) == 0.0);
   }
 }

@@ -1,7 +1,7 @@
 // Core unit tests of the law registries (src_fix/core/registry.h): lookup by name, the error
 // text of an unknown name (it lists the known ones), the order the docs list, and every
 // registered drag and torque law against the enum-switch implementation it replaced (kept here
-// as the reference, ref::): the same force, Re_p, coefficients and stiffness bit for bit on
+// as the reference, ref::): the same force, Re_p and stiffness bit for bit on
 // random inputs (all angles, 1e-4 <= Re_p <= 1e4, V = 0), and the same stated Re_p range.
 #include "check.h"
 #include "fluid_drag.h"
@@ -36,12 +36,11 @@ void law_range(Drag law, double &lo, double &hi)
 }
 
 double fiber_drag(Drag law, double rho, double mu, double D, double l, double Lf,
-                  const double vrel[3], const double t[3], double F[3], double *cd, double *stiff)
+                  const double vrel[3], const double t[3], double F[3], double *stiff)
 {
   const double V = len3(vrel);
   const double Re = bead_reynolds(rho, mu, D, vrel);
   F[0] = F[1] = F[2] = 0.0;
-  if (cd) cd[0] = cd[1] = 0.0;
   if (stiff) *stiff = 0.0;
   if (law == Drag::SPHERE) return sphere_drag(rho, mu, D, vrel, F, stiff);
   const bool stokes = law == Drag::STOKES || law == Drag::STOKES_RFT;
@@ -67,16 +66,11 @@ double fiber_drag(Drag law, double rho, double mu, double D, double l, double Lf
       cdt = 0.5 * cdn;
       slope = 1.0 - (Rs < 0.8 ? 0.825 : 0.876);
     }
-    if (cd) { cd[0] = cdn; cd[1] = cdt; }
     kn = 0.5 * rho * cdn * D * l * V;
     kt = 0.5 * rho * cdt * D * l * V;
     if (stiff) *stiff = (1.0 + slope) * std::max(kn, kt);
   }
   if (V == 0.0) return 0.0;
-  if (cd && stokes && rho > 0.0) {
-    cd[0] = kn / (0.5 * rho * D * l * V);
-    cd[1] = kt / (0.5 * rho * D * l * V);
-  }
   for (int d = 0; d < 3; d++) F[d] = kn * vn[d] + kt * vt[d];
   return Re;
 }
@@ -187,10 +181,10 @@ void test_drag_against_reference()
       if (rep % 11 == 0) scale3(dot3(v, t), t, v);   // axial flow
       const double Re = std::pow(10.0, uniform(-4.0, 4.0));
       if (len3(v) > 0.0) scale3(Re * MU / (rho * D) / len3(v), v, v);
-      double F[3], Fr[3], cd[2], cdr[2], k, kr;
-      const double R = fiber_drag(law, rho, MU, D, l, Lf, v, t, F, cd, &k);
-      const double Rr = ref::fiber_drag(old, rho, MU, D, l, Lf, v, t, Fr, cdr, &kr);
-      bool ok = same(R, Rr) && same(k, kr) && same(cd[0], cdr[0]) && same(cd[1], cdr[1]);
+      double F[3], Fr[3], k, kr;
+      const double R = fiber_drag(law, rho, MU, D, l, Lf, v, t, F, &k);
+      const double Rr = ref::fiber_drag(old, rho, MU, D, l, Lf, v, t, Fr, &kr);
+      bool ok = same(R, Rr) && same(k, kr);
       for (int d = 0; d < 3; d++) ok = ok && same(F[d], Fr[d]);
       // without the optional outputs
       fiber_drag(law, rho, MU, D, l, Lf, v, t, F);
