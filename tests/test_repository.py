@@ -10,7 +10,8 @@ import pytest
 from conftest import REPO
 
 # names of documents and folders of the project's surroundings, not of this repository
-OUTSIDE = re.compile(r"/work/|\.\./shared|\bshared/|PHYSICS\.md|DESIGN\.md|LAMMPS-NOTES|CFD-NOTES|\bseed/|\bissue \d+|\bItem \d+\b")
+OUTSIDE = re.compile(r"/work/|\.\./shared|\bshared/|PHYSICS\.md|DESIGN\.md|LAMMPS-NOTES|CFD-NOTES|\bseed/"
+                     r"|\bissue \d+|\bItem \d+\b")
 
 
 def tracked_text_files():

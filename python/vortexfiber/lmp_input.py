@@ -55,6 +55,8 @@ NOZZLE_VARIABLES = {
     "vmax": "bead speed (m/s) that stops the run as unstable (fix beadrod speed/max; none: off)",
 }
 
+# the drag line (NozzleScene.drag_extra appends keywords to it)
+NOZZLE_DRAG = "fix drag free cfd/drag ${field} drag ${drag} torque ${torque} outside still"
 NOZZLE_BODY = """
 units si
 atom_style bpm/sphere
@@ -79,7 +81,7 @@ fix br all beadrod ${E} nu ${nu} dtcheck ${dtcheck} strain/max ${strainmax} spee
 fix draw head move linear 0.0 $(-v_vdraw) 0.0
 fix nve free nve/bpm/sphere
 fix grav free gravity ${g} vector 0 -1 0
-fix drag free cfd/drag ${field} drag ${drag} torque ${torque} outside still
+NOZZLE_DRAG
 fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm model ${wallmodel} friction ${friction}
 
 dump traj all custom ${dumpevery} ${dumpfile} DUMP_COLUMNS
@@ -90,10 +92,8 @@ thermo_modify format float %.6g norm no
 thermo ${thermoevery}
 run ${nsteps}
 print "NOZZLE_SCENE_DONE steps ${nsteps} impacts $(f_wall) free end at $(v_endx:%.6g) $(v_endy:%.6g) $(v_endz:%.6g) m"
-""".replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS)
+""".replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS).replace("NOZZLE_DRAG", NOZZLE_DRAG)
 
-
-NOZZLE_DRAG = "fix drag free cfd/drag ${field} drag ${drag} torque ${torque} outside still"
 
 
 def nozzle_input(values: dict[str, object], drag_extra: str = "") -> str:

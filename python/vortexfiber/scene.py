@@ -5,11 +5,6 @@ surrogate flow's placement in :mod:`vortexfiber.nozzle`, the LAMMPS input text i
 :mod:`vortexfiber.lmp_input`; their public names are also importable from here. A general scene
 (any walls, field and fibers) is :class:`vortexfiber.Scene` (:mod:`vortexfiber.general`).
 
-A 10.5 mm x 20 um cotton fiber in a vortex-spinning nozzle of one of the seed's conditions A-G
-(Table 3): its tail 0.5 mm inside the fiber inlet channel, its head 1.5 mm inside the hollow
-spindle, the head drawn with the yarn at a constant 6.5 m/s along -y, in the steady gas flow of
-the nozzle, with gravity and the nozzle walls.
-
 :func:`write` makes, in one folder, everything one LAMMPS run needs, each as a file that can also
 be made or replaced by hand (the data flow geometry -> field -> scene -> run):
 
@@ -25,9 +20,6 @@ be made or replaced by hand (the data flow geometry -> field -> scene -> run):
   with this scene's values as the defaults of its ``index`` variables);
 - ``scene.json``: the scene's parameters and derived numbers (bead count, mass, head beads,
   time step, steps), read back by :mod:`vortexfiber.analysis` and :mod:`vortexfiber.demo`.
-
-Frame (that of :mod:`vortexfiber.geometry`, in metres here): nozzle axis y, yarn drawn to -y,
-y = 0 at the jet orifice outlets, spindle tip face at y = -H.
 """
 from __future__ import annotations
 
