@@ -96,6 +96,7 @@ def test_scripts_run_with_lmp_from_any_directory(repo, tmp_path, script):
     assert "fix beadrod: 1 fibers" in text and "Loop time of" in text
     stable = re.search(r"largest stable step (\S+) s \(axial mode\), of the bending springs alone (\S+) s", text)
     limit, bending = float(stable.group(1)), float(stable.group(2))
-    assert limit == pytest.approx(0.9 * 1e-4 * (COTTON.density / COTTON.youngs) ** 0.5, rel=0.01) and bending > 5 * limit
+    assert limit == pytest.approx(0.9 * 1e-4 * (COTTON.density / COTTON.youngs) ** 0.5, rel=0.01)
+    assert bending > 5 * limit
     dt = float(re.search(r"; timestep (\S+) s;", text).group(1))
     assert dt == 2e-8 < 0.6 * limit
