@@ -18,12 +18,13 @@ from pathlib import Path
 import numpy as np
 
 from vortexfiber import fiber, run
+from vortexfiber.materials import COTTON
 
-E, NU, D, RHO, ROD = 8e9, 0.0, 20e-6, 1540.0, 1e-4
+E, NU, D, RHO, ROD = COTTON.youngs, COTTON.poisson, COTTON.diameter, COTTON.density, 1e-4
 
 
 def make_scene(model: str, data: Path, dt: float):
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     area, inertia = math.pi * D**2 / 4, math.pi * D**4 / 64
     G = E / (2 * (1 + NU))
     cmds = ["units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array",

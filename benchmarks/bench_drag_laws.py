@@ -28,10 +28,11 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from vortexfiber import fiber, field, run, styles
+from vortexfiber.materials import COTTON
 
 LAWS = tuple(styles()["drag"])  # every registered law (docs/extending.md)
 TORQUES = tuple(styles()["torque"])
-E, D, RHO_F, ROD, L_FIBER = 8e9, 20e-6, 1540.0, 1e-4, 10.5e-3
+E, D, RHO_F, ROD, L_FIBER = COTTON.youngs, COTTON.diameter, COTTON.density, 1e-4, 10.5e-3
 RHO, MU = field.AIR_DENSITY, field.AIR_VISCOSITY
 EULER_GAMMA = 0.5772156649015329
 SPIN = 1.0e3  # rad/s, bead spin of the torque table
@@ -49,7 +50,7 @@ def _commands(lmp, cmds) -> None:
 
 def fiber_scene(data: pathlib.Path, dt: float | None, beadrod: str = "", log: str | None = None):
     """A LAMMPS instance holding the fiber of ``data`` with fix beadrod and the integrator."""
-    lmp = run.lammps(log=log)
+    lmp = run.lammps_with_plugin(log=log)
     _commands(lmp, ["units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array",
                     "comm_modify cutoff 3e-4 vel yes", "special_bonds lj 0 1 1 coul 1 1 1",
                     f"read_data {data}", "bond_style zero", "bond_coeff *",

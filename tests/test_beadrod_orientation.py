@@ -34,7 +34,7 @@ def _rel(a, b):
 def test_carried_orientation_follows_bpm_sphere(tmp_path):
     states = {}
     for beads in STYLES:
-        lmp = run.lammps()
+        lmp = run.lammps_with_plugin()
         _setup(lmp, tmp_path, beads)
         lmp.command("run 3000")
         states[beads] = (_state(lmp), lmp.extract_fix("br", 0, 0))
@@ -50,12 +50,12 @@ def test_carried_orientation_survives_restart(tmp_path):
     identity, the bead frames and so the whole continuation would differ from bpm/sphere's)."""
     states = {}
     for beads in STYLES:
-        lmp = run.lammps()
+        lmp = run.lammps_with_plugin()
         _setup(lmp, tmp_path, beads)
         lmp.command("run 1000")
         lmp.command(f"write_restart {tmp_path / beads}.restart")
         lmp.close()
-        lmp = run.lammps()
+        lmp = run.lammps_with_plugin()
         _setup(lmp, tmp_path, beads, restart=tmp_path / f"{beads}.restart")
         lmp.command("run 1000")
         states[beads] = _state(lmp)
@@ -65,7 +65,7 @@ def test_carried_orientation_survives_restart(tmp_path):
 
 def test_carried_orientation_needs_beadrod_before_post_integrate_fixes(tmp_path):
     plate = geometry.write_plate(tmp_path / "plate.stl", half=2e-3)
-    lmp = run.lammps()
+    lmp = run.lammps_with_plugin()
     _setup(lmp, tmp_path, "hybrid", extra_fixes=[f"displace_atoms all move 0 0 5e-4",
                                                  f"fix w all wall/mesh {plate}"])
     with pytest.raises(Exception, match="Fix beadrod br carries the bead orientations .* before fix w "
