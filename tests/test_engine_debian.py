@@ -10,7 +10,8 @@ import pathlib
 import numpy as np
 import pytest
 
-from vortexfiber import analytic, geometry, run
+from vortexfiber import geometry, run
+from vortexfiber.reference import beam
 from conftest import REPO
 
 DEBIAN_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/liblammps.so.0")
@@ -47,7 +48,7 @@ def vibration(mode: str):
             tr = _trace(tmp / "trace.txt")
             out = {"trace": tr[:, col]}
             if mode == "torsion":    # the bending period takes 80000 steps: its trace's start only
-                out["period"] = analytic.zero_crossing_period(tr[:, 0], tr[:, col])
+                out["period"] = beam.zero_crossing_period(tr[:, 0], tr[:, col])
             return out
         return {"script": "in.cantilever_vibration",
                 "vars": {"mode": mode, "out": tmp / "trace.txt",
