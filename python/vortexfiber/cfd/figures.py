@@ -32,15 +32,8 @@ def midplane(g, nozzle: geometry.Nozzle, path: pathlib.Path, title: str) -> path
                        vmax=min(float(sp.max()), 200.0))
     ax.contour(x, y, m.T, levels=[0.5], colors="k", linewidths=0.8)
     ax.axhline(-nozzle.H, color="w", lw=0.5, ls=":")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm), nozzle axis")
-    ax.set_title(f"speed |u| on the mid-plane z = 0\n{title}", fontsize=9)
-    fig.colorbar(im, ax=ax, label="|u| (m/s), clipped at 200", shrink=0.7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _finish(fig, ax, im, path, "y (mm), nozzle axis", f"speed |u| on the mid-plane z = 0\n{title}",
+                   "|u| (m/s), clipped at 200", 0.7)
 
 
 def jetplane(g, nozzle: geometry.Nozzle, path: pathlib.Path, title: str) -> pathlib.Path:
@@ -63,11 +56,19 @@ def jetplane(g, nozzle: geometry.Nozzle, path: pathlib.Path, title: str) -> path
     U, W = u[::s, ::s, 0], u[::s, ::s, 2]
     keep = m[::s, ::s] > 0.5
     ax.quiver(X[keep], Z[keep], U[keep], W[keep], color="w", scale=3000, width=0.003)
+    return _finish(fig, ax, im, path, "z (mm)",
+                   f"speed |u| on the jet plane y = 0 (arrows: in-plane velocity)\n{title}", "|u| (m/s)", 0.8)
+
+
+def _finish(fig, ax, im, path: pathlib.Path, ylabel: str, title: str, bar: str, shrink: float) -> pathlib.Path:
+    """Axes in mm at equal scale, the title and the colour bar; writes the figure to ``path``."""
+    import matplotlib.pyplot as plt
+
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
-    ax.set_ylabel("z (mm)")
-    ax.set_title(f"speed |u| on the jet plane y = 0 (arrows: in-plane velocity)\n{title}", fontsize=9)
-    fig.colorbar(im, ax=ax, label="|u| (m/s)", shrink=0.8)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    fig.colorbar(im, ax=ax, label=bar, shrink=shrink)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
