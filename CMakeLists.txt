@@ -82,6 +82,14 @@ set_target_properties(vortexfiberplugin PROPERTIES PREFIX "" SUFFIX ".so")
 # vortexfiber-lmp: an executable linking Debian's liblammps (no PLUGIN package there), the
 # same fixes compiled against its headers (LAMMPS 29 Sep 2021), Debian's OpenMPI and fmt
 if(VF_DEBIAN_LAMMPS AND NOT DEFINED SKBUILD_PROJECT_NAME)
+  # Debian's liblammps is built with Debian's OpenMPI: use its compiler wrappers, not an MPI that
+  # comes first on PATH (the MPICH of a Python environment has another MPI_Comm type)
+  foreach(_w c cxx)
+    string(TOUPPER ${_w} _lang)
+    if(NOT DEFINED MPI_${_lang}_COMPILER AND EXISTS /usr/bin/mpi${_w}.openmpi)
+      set(MPI_${_lang}_COMPILER /usr/bin/mpi${_w}.openmpi CACHE FILEPATH "Debian's OpenMPI wrapper")
+    endif()
+  endforeach()
   find_package(LAMMPS CONFIG QUIET PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/LAMMPS
     NO_DEFAULT_PATH)
   find_package(fmt CONFIG QUIET)
