@@ -23,12 +23,13 @@ def analytic_deflection() -> float:
     return beam.channel_cantilever_deflection(U_M, H, L, E, D, MU)
 
 
-def make_case(workdir: pathlib.Path, n_rods: int, grid_spacing=(2.5e-4, 2.5e-4, 2.5e-5)):
+def make_case(workdir: pathlib.Path, n_rods: int, grid_spacing=(2.5e-4, 2.5e-4, 2.5e-5),
+              atom_style: str = "bpm/sphere"):
     """Data file + channel field. The clamp (beads 1, 2) straddles the wall z = H, so the rod
     length is L / (N - 1/2) and the free length from the wall to the tip is exactly L."""
     f = fiber.cantilever(L, n_rods, start=(0.0, 0.0, H), direction=(0, 0, -1), diameter=D, density=RHO_F)
     data = fiber.write_data(workdir / f"cantilever{n_rods}.data", f,
-                            box=(-2e-3, 2e-3, -1e-3, 1e-3, -1e-3, H + 1e-3))
+                            box=(-2e-3, 2e-3, -1e-3, 1e-3, -1e-3, H + 1e-3), atom_style=atom_style)
     channel = field.PlanePoiseuille(u_max=U_M, height=H, lo=0.0, flow_axis=0, wall_axis=2)
     g = field.from_function(channel, (-2e-3, 2e-3, -1e-3, 1e-3, 0.0, H), grid_spacing, 1.225, MU)
     grid = g.write_vtk(workdir / "channel.vtk")

@@ -311,3 +311,26 @@ def test_interrupted_dump_keeps_its_complete_frames(tmp_path, cut):
     assert len(u.trajectory) == 2 and u.dump_frames.truncated_line == 29
     np.testing.assert_array_equal(u.dump_frames.steps, [0, 10])
     assert [ts.data["step"] for ts in u.trajectory] == [0, 10]
+
+
+@pytest.mark.parametrize("style", fiber.ATOM_STYLES)
+def test_universe_reads_both_data_styles(tmp_path, style):
+    """The data files of both bead atom styles (bpm/sphere; hybrid bond sphere for Debian's LAMMPS)
+    give the same universe: fiber (molecule) of each bead, bonds, and the dump's positions."""
+    f = fiber.crimped(0.6e-3, n_rods=6, amplitude=5e-5, wavelength=3e-4)
+    data = fiber.write_data(tmp_path / "f.data", [f, f.translated((0.0, 0.0, 2e-4))], atom_style=style,
+                            box=(-2e-3, 2e-3, -2e-3, 2e-3, -2e-3, 2e-3))
+    pts = np.vstack([f.points, f.points + [0.0, 0.0, 2e-4]])
+    write_dump(tmp_path / "s.dump", np.array([0, 10]), np.stack([pts, pts + 1e-5]), box_lo=np.full((2, 3), -2e-3))
+    u = analysis.universe(data, tmp_path / "s.dump", dt=1e-8)
+    assert list(u.atoms.resids) == [1] * 7 + [2] * 7
+    assert len(u.bonds) == 12
+    u.trajectory[1]
+    assert np.allclose(u.atoms.positions, pts + 1e-5, rtol=0, atol=1e-9)
+
+
+def test_unknown_data_style_is_named(tmp_path):
+    p = tmp_path / "x.data"
+    p.write_text("LAMMPS data\n\n1 atoms\n\nAtoms # full\n\n1 1 1 0 0 0 0\n")
+    with pytest.raises(ValueError, match=r"atom style 'full' is not one of bpm/sphere, hybrid"):
+        analysis.data_atom_style(p)

@@ -10,8 +10,9 @@ import pathlib
 import numpy as np
 import pytest
 
-from vortexfiber import geometry, run
+from vortexfiber import geometry, run, scene, scenefile
 from vortexfiber.reference import beam
+import channel_cantilever
 from conftest import REPO
 
 DEBIAN_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/liblammps.so.0")
@@ -75,6 +76,38 @@ def fiber_plate(tmp: pathlib.Path, beads: str) -> dict:
                              "tallies": np.loadtxt(tmp / "tallies")}}
 
 
+def channel(tmp: pathlib.Path, beads: str) -> dict:
+    """The Lawryshyn cantilever in channel flow (field drag, stokes law), 3000 steps."""
+    style = "hybrid bond sphere" if beads == "hybrid" else "bpm/sphere"
+    data, grid, _ = channel_cantilever.make_case(tmp, 20, atom_style=style)
+    return {"script": "in.cantilever_channel",
+            "vars": {"data": data, "field": grid, "L": channel_cantilever.L, "dt": 1e-7, "nsteps": 3000,
+                     "gamma": 1e-9, "dump": tmp / "final.dump"},
+            "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:]}}
+
+
+def nozzle_scene(tmp: pathlib.Path, beads: str) -> dict:
+    """The nozzle scene of condition B (surrogate field, walls, drawn head) for 60 us (2013 steps, the
+    first 18 wall impacts), through scene.run on each engine. Longer runs part at contact events:
+    a round-off difference decides whether a bead touches the wall in a step (docs/engines.md)."""
+    sc = scene.NozzleScene(duration=6e-5, atom_style="hybrid bond sphere" if beads == "hybrid" else "bpm/sphere")
+    files = scene.write(tmp / "scene", sc)
+    return {"run": lambda engine, nprocs: scene.run(files, paraview=False, progress=False, engine=engine,
+                                                    nprocs=nprocs),
+            "read": lambda res: {"state": np.hstack([res["x"], res["v"]]),
+                                 "impacts": [res["impacts_housing"], res["impacts_spindle"], res["step"]]}}
+
+
+def box_fibers(tmp: pathlib.Path, beads: str) -> dict:
+    """The general scene examples/box_fibers (ten fibers, pair granular contact between them,
+    box and floor walls, a shear field), through SceneFiles.run on each engine."""
+    sc = scenefile.load(REPO / "examples" / "box_fibers" / "box_fibers.toml")
+    sc.atom_style = "hybrid bond sphere" if beads == "hybrid" else "bpm/sphere"
+    files = sc.write(tmp / "scene")
+    return {"run": lambda engine, nprocs: files.run(nprocs=nprocs, engine=engine, progress=False),
+            "read": lambda res: {"state": np.hstack([res["x"], res["v"]]), "step": [res["step"]]}}
+
+
 CASES = {
     "cantilever_small": cantilever(0.03),
     "cantilever_elastica": cantilever(2.0),
@@ -83,6 +116,9 @@ CASES = {
     "impact_normal": bead_plate(0.0, 1),
     "impact_oblique": bead_plate(5.0, 4),
     "fiber_impact": fiber_plate,
+    "channel_cantilever": channel,
+    "nozzle_scene": nozzle_scene,
+    "box_fibers": box_fibers,
 }
 
 _results: dict = {}
@@ -94,9 +130,12 @@ def _run(name: str, engine: str, nprocs: int, tmp_factory) -> dict:
         tmp = tmp_factory.mktemp(f"{name}_{engine}_{nprocs}")
         beads = "hybrid" if engine == "debian" else "bpm"
         case = CASES[name](tmp, beads)
-        run.run_script(SCRIPTS / case["script"], {"repo": REPO, "vf_beads": beads, **case["vars"]},
-                       nprocs=nprocs, cwd=tmp, log=str(tmp / "log.lammps"), engine=engine, timeout=600)
-        _results[key] = case["read"]()
+        if "run" in case:       # a scene: run through its own Python runner
+            _results[key] = case["read"](case["run"](engine, nprocs))
+        else:
+            run.run_script(SCRIPTS / case["script"], {"repo": REPO, "vf_beads": beads, **case["vars"]},
+                           nprocs=nprocs, cwd=tmp, log=str(tmp / "log.lammps"), engine=engine, timeout=600)
+            _results[key] = case["read"]()
     return _results[key]
 
 

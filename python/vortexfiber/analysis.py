@@ -38,7 +38,23 @@ from MDAnalysis.transformations.base import TransformationBase
 
 from .materials import COTTON
 
-DATA_ATOM_STYLE = "id resid type diameter density x y z"   # atom_style bpm/sphere data files
+# the Atoms columns of the data files vortexfiber.fiber.write_data writes, by the section's comment
+DATA_ATOM_STYLES = {"bpm/sphere": "id resid type diameter density x y z",
+                    "hybrid": "id type x y z resid diameter density"}
+
+
+def data_atom_style(data: str | pathlib.Path) -> str:
+    """MDAnalysis's ``atom_style`` for a data file: from its ``Atoms # STYLE`` line (bpm/sphere
+    when the line has no comment)."""
+    with open(data, errors="replace") as fh:
+        for line in fh:
+            if line.startswith("Atoms"):
+                style = line.partition("#")[2].strip() or "bpm/sphere"
+                if style not in DATA_ATOM_STYLES:
+                    raise ValueError(f"data file {data}: atom style {style!r} is not one of "
+                                     f"{', '.join(DATA_ATOM_STYLES)}")
+                return DATA_ATOM_STYLES[style]
+    raise ValueError(f"data file {data} has no Atoms section")
 
 
 @dataclass
@@ -164,7 +180,8 @@ class RestoreBoxOrigin(TransformationBase):
 
 
 def universe(data: str | pathlib.Path, dump: str | pathlib.Path, dt: float, **kwargs) -> Universe:
-    """MDAnalysis Universe of a fiber run: ``data`` the LAMMPS data file (``atom_style bpm/sphere``),
+    """MDAnalysis Universe of a fiber run: ``data`` the LAMMPS data file (``atom_style bpm/sphere``
+    or ``hybrid bond sphere``, as :func:`vortexfiber.fiber.write_data` writes them),
     ``dump`` a custom dump with ``id x y z`` (and any of ``vx vy vz omegax omegay omegaz mass
     diameter``), ``dt`` the LAMMPS time step (s), so that ``ts.time`` is in seconds.
 
@@ -180,7 +197,7 @@ def universe(data: str | pathlib.Path, dump: str | pathlib.Path, dt: float, **kw
         warnings.filterwarnings("ignore", message=".*[Gg]uess.*")
         try:
             u = Universe(str(data), str(dump), format="LAMMPSDUMP", topology_format="DATA",
-                         atom_style=DATA_ATOM_STYLE, dt=dt, **kwargs)
+                         atom_style=data_atom_style(data), dt=dt, **kwargs)
         except (ValueError, IndexError, KeyError) as e:
             raise ValueError(f"MDAnalysis cannot read data file {data} with dump file {dump}: "
                              f"{type(e).__name__}: {e}") from None

@@ -91,6 +91,9 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("script")
     p_run.add_argument("-np", type=_whole_number_at_least_1, default=1, help="MPI ranks (>= 1)")
     p_run.add_argument("-var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    p_run.add_argument("--engine", choices=("pypi", "debian"), default="pypi",
+                       help="pypi: the lmp of this environment with the plug-in; debian: vortexfiber-lmp on Debian's "
+                            "LAMMPS (docs/engines.md)")
     p_demo = sub.add_parser("demo", help="run the demo and write its results and plots")
     p_demo.add_argument("--out", default="vortexfiber-demo", help="output folder (new or empty)")
     p_demo.add_argument("--force", action="store_true",
@@ -101,6 +104,9 @@ def main(argv: list[str] | None = None) -> int:
     p_scene.add_argument("--force", action="store_true",
                          help="use a non-empty --out: remove the older scene and run results in it first")
     p_scene.add_argument("--template", action="store_true", help="print the static in.nozzle and exit")
+    p_scene.add_argument("--atom-style", choices=("bpm", "hybrid"), default="bpm",
+                         help="beads as atom_style bpm/sphere (default) or hybrid bond sphere (runs on Debian's LAMMPS "
+                              "too: vortexfiber-lmp; docs/engines.md)")
     p_gen = sub.add_parser("run-scene", help="write and run a general scene from a TOML scene file (docs/scene.md)")
     p_gen.add_argument("file", help="scene file (.toml)")
     p_gen.add_argument("--out", default=None, help="output folder (new or empty; default <file stem>-run)")
@@ -110,6 +116,8 @@ def main(argv: list[str] | None = None) -> int:
     p_gen.add_argument("--steps", type=_whole_number_at_least_1, default=None,
                        help="steps to run (default: the scene's duration)")
     p_gen.add_argument("--write-only", action="store_true", help="write the scene's files, do not run it")
+    p_gen.add_argument("--engine", choices=("pypi", "debian"), default="pypi",
+                       help="debian: run with vortexfiber-lmp (the scene file needs atom_style = 'hybrid bond sphere')")
     p_gen.set_defaults(parser=p_gen)
     p_sweep = sub.add_parser("sweep", help="run the nozzle scene for several conditions, one process each (or one "
                                            "MPI partition each, --mpi)")
@@ -204,7 +212,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
 
         if not pathlib.Path(args.script).is_file():
             sub_parser.error(f"LAMMPS input script {args.script} does not exist")
-        proc = run_script(args.script, dict(args.var), nprocs=args.np, check=False)
+        proc = run_script(args.script, dict(args.var), nprocs=args.np, check=False, engine=args.engine)
         sys.stdout.write(proc.stdout)
         sys.stderr.write(proc.stderr)
         return proc.returncode
@@ -227,12 +235,14 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             return 0
         try:
             field = _default_field(args.field, args.condition, sub_parser)
-            sc = scene.NozzleScene(condition=args.condition, field_source=field, **scene.preset(args.preset))
+            sc = scene.NozzleScene(condition=args.condition, field_source=field, **scene.preset(args.preset),
+                                   atom_style="bpm/sphere" if args.atom_style == "bpm" else "hybrid bond sphere")
             scene.check_folder(args.out, args.force)
         except (ValueError, FileExistsError) as e:
             sub_parser.error(str(e))
         files = scene.write(args.out, sc, force=args.force)
-        print(f"wrote {files.input}, {files.data}, {files.field}, {files.meshdir}/; run: cd {files.folder} && lmp -in "
+        lmp = "lmp" if args.atom_style == "bpm" else "lmp (or vortexfiber-lmp)"
+        print(f"wrote {files.input}, {files.data}, {files.field}, {files.meshdir}/; run: cd {files.folder} && {lmp} -in "
               f"{files.input.name}")
         return 0
     if args.cmd == "run-scene":
@@ -252,7 +262,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
         if args.write_only:
             print(f"wrote {files.input}; run: cd {files.folder} && lmp -in {files.input.name}")
             return 0
-        res = files.run(nsteps=args.steps, nprocs=args.np, progress=_progress(args))
+        res = files.run(nsteps=args.steps, nprocs=args.np, progress=_progress(args), engine=args.engine)
         shown = ", ".join(f"{k} {v:.6g}" for k, v in res["outputs"].items())
         print(f"{files.folder}: {res['step']} steps, {len(res['ids'])} beads; {shown}")
         return 0

@@ -488,6 +488,7 @@ class Scene:
     fiber_contact: bool = False             # bead-bead contact between fibers (pair_style granular)
     contact_restitution: float = 0.5
     contact_friction: float = 0.3
+    atom_style: str = "bpm/sphere"          # or "hybrid bond sphere" (Debian's LAMMPS; docs/engines.md)
     name: str = "scene"
     base: str | pathlib.Path = "."
 
@@ -524,6 +525,7 @@ class Scene:
         if not 0 < self.dt_factor <= 1:
             raise ValueError(f"dt_factor must be in (0, 1] (of the stable step estimate), got {self.dt_factor!r}")
         _choice(self.dtcheck, ("error", "warn", "auto"), "dtcheck")
+        _choice(self.atom_style, vf_fiber.ATOM_STYLES, "atom_style")
         if not 0 < self.strain_max < 1:
             raise ValueError(f"strain_max must be a rod strain in (0, 1), got {self.strain_max!r}")
         _positive(self.speed_max, "speed_max")
@@ -633,7 +635,8 @@ class Scene:
         if force:
             clear_outputs(out, OUTPUTS)
         out.mkdir(parents=True, exist_ok=True)
-        data = vf_fiber.write_data(out / "fibers.data", fibers, atom_type=types, atom_types=len(mat_list))
+        data = vf_fiber.write_data(out / "fibers.data", fibers, atom_type=types, atom_types=len(mat_list),
+                                   atom_style=self.atom_style)
         if self.walls:
             (out / "walls").mkdir(exist_ok=True)
             for w in self.walls:      # in the wall's units (the fix's units keyword)
@@ -646,6 +649,7 @@ class Scene:
         inp.write_text(text)
         meta = {
             "name": self.name,
+            "atom_style": self.atom_style,
             "fibers": [{"set": s, "beads": len(f.points), "rods": f.n_rods, "length": f.length,
                         "first_id": lay["first_id"][n], "last_id": lay["first_id"][n] + len(f.points) - 1,
                         "held": lay["held"][n], "initial_points": f.points.tolist()}
@@ -663,13 +667,13 @@ class Scene:
         return SceneFiles(out, inp, data, out / "general_scene.json")
 
     def run(self, out: str | pathlib.Path | None = None, nsteps: int | None = None, nprocs: int = 1,
-            force: bool = False, screen: bool = False, progress=None) -> dict:
+            force: bool = False, screen: bool = False, progress=None, engine: str = "pypi") -> dict:
         """Write the scene into ``out`` (default ``<name>-run``) and run it: in this process on 1 rank, with
         ``run.run_script`` under mpirun on several. Returns the final bead positions and
         velocities (by atom ID), the step and the named outputs' last values. ``progress``: see
         :mod:`vortexfiber.progress`."""
         return self.write(out or f"{self.name}-run", force).run(nsteps=nsteps, nprocs=nprocs, screen=screen,
-                                                                progress=progress)
+                                                                progress=progress, engine=engine)
 
 
 @dataclass
@@ -684,18 +688,26 @@ class SceneFiles:
     def info(self) -> dict:
         return json.loads(self.meta.read_text())
 
-    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False, progress=None) -> dict:
-        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun). ``progress``: the
-        progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
+    def run(self, nsteps: int | None = None, nprocs: int = 1, screen: bool = False, progress=None,
+            engine: str = "pypi") -> dict:
+        """Run the scene (1 rank: in this process; more: ``lmp`` under mpirun; ``engine="debian"``:
+        ``vortexfiber-lmp``, for a scene written with ``atom_style="hybrid bond sphere"``,
+        docs/engines.md). ``progress``: the progress line while it runs (:mod:`vortexfiber.progress`;
+        default: on a terminal)."""
         from . import progress as vf_progress, run as vf_run
 
         info = self.info()
+        if engine not in vf_run.ENGINES:
+            raise ValueError(f"engine must be one of {', '.join(vf_run.ENGINES)}, got {engine!r}")
+        if engine == "debian" and info.get("atom_style", "bpm/sphere") == "bpm/sphere":
+            raise ValueError(f"{self.input}: the scene's beads are atom_style bpm/sphere, which Debian's LAMMPS "
+                             f"does not have: write the scene with atom_style = 'hybrid bond sphere'")
         var = {} if nsteps is None else {"nsteps": int(nsteps)}
         display = vf_progress.for_run(False if screen else progress,
                                       info["run"]["nsteps"] if nsteps is None else nsteps, info["run"]["dt"],
                                       info["name"])
         values: dict[str, float] = {}
-        if nprocs == 1:
+        if nprocs == 1 and engine == "pypi":
             cwd = os.getcwd()
             os.chdir(self.folder)       # the input names its files relative to its folder
             lmp = vf_run.lammps_with_plugin(screen=screen, log="log.lammps", extra_args=("-nonbuf",) if display else ())
@@ -713,7 +725,7 @@ class SceneFiles:
         else:
             from .analysis import thermo_table
 
-            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder, progress=display)
+            vf_run.run_script(self.input, var, nprocs=nprocs, cwd=self.folder, progress=display, engine=engine)
             table = thermo_table(self.folder / "log.lammps")
             step = int(table["Step"][-1])
             values = {label: float(table[o["ref"]][-1]) for label, o in info["outputs"].items()}

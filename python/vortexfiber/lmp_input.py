@@ -32,10 +32,12 @@ THERMO_OUTPUTS = " ".join(
     + [outputs.ref("wall", "wall/mesh", "impacts", w, len(WALLS)) for w in range(len(WALLS))])
 # the index variables of the input and what they set
 NOZZLE_VARIABLES = {
-    "data": "fiber data file (atom_style bpm/sphere), bead 1 = head, last bead = free end",
+    "vf_beads": "atom style of the data file: bpm (bpm/sphere) or hybrid (hybrid bond sphere; Debian LAMMPS)",
+    "data": "fiber data file (atom style vf_beads), bead 1 = head, last bead = free end",
     "field": "field grid for fix cfd/drag (default: the nozzle surrogate, NOT CFD)",
     "meshdir": "folder with housing.stl and spindle.stl (mm)",
     "dumpfile": "trajectory (custom dump, MDAnalysis format LAMMPSDUMP)",
+    "finaldump": "final state (id x y z vx vy vz omegax omegay omegaz, full precision)",
     "dt": "time step (s); fix beadrod stops if it is above the stable step",
     "nsteps": "steps to run",
     "dumpevery": "steps between dump frames",
@@ -59,7 +61,7 @@ NOZZLE_VARIABLES = {
 NOZZLE_DRAG = "fix drag free cfd/drag ${field} drag ${drag} torque ${torque} outside still"
 NOZZLE_BODY = """
 units si
-atom_style bpm/sphere
+if "${vf_beads} == hybrid" then "atom_style hybrid bond sphere" else "atom_style bpm/sphere"
 atom_modify map array
 boundary f m f
 comm_modify cutoff ${cutoff} vel yes
@@ -79,7 +81,7 @@ variable endv equal sqrt(vx[${nend}]^2+vy[${nend}]^2+vz[${nend}]^2)
 # elastic bead-rod fiber on all beads; the head beads are moved with the yarn, the rest integrated
 fix br all beadrod ${E} nu ${nu} dtcheck ${dtcheck} strain/max ${strainmax} speed/max ${vmax}
 fix draw head move linear 0.0 $(-v_vdraw) 0.0
-fix nve free nve/bpm/sphere
+if "${vf_beads} == hybrid" then "fix nve free nve/sphere" else "fix nve free nve/bpm/sphere"
 fix grav free gravity ${g} vector 0 -1 0
 NOZZLE_DRAG
 fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm model ${wallmodel} friction ${friction}
@@ -91,6 +93,7 @@ thermo_style custom step time THERMO_OUTPUTS v_endx v_endy v_endz v_endv
 thermo_modify format float %.6g norm no
 thermo ${thermoevery}
 run ${nsteps}
+write_dump all custom ${finaldump} id x y z vx vy vz omegax omegay omegaz modify sort id format float %.17g
 print "NOZZLE_SCENE_DONE steps ${nsteps} impacts $(f_wall) free end at $(v_endx:%.6g) $(v_endy:%.6g) $(v_endz:%.6g) m"
 """.replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS).replace("NOZZLE_DRAG", NOZZLE_DRAG)
 
@@ -208,7 +211,7 @@ def input_text(sc, lay: dict, fibers, mat_list, mat_names, dt: float, nsteps: in
          f"variable nsteps index {nsteps}",
          "",
          "units si",
-         "atom_style bpm/sphere",
+         f"atom_style {sc.atom_style}",
          "atom_modify map array",
          "boundary m m m",
          f"comm_modify cutoff {cutoff:.6g} vel yes      # ghost cutoff > 1.2 x the longest rod (fix beadrod)",
@@ -263,7 +266,7 @@ def input_text(sc, lay: dict, fibers, mat_list, mat_names, dt: float, nsteps: in
                  f"strain/max {sc.strain_max:g} speed/max {sc.speed_max:g}")
     for g, vel in held_groups:
         L.append(f"fix move_{g} {g} move linear " + " ".join(f"{v:.9g}" for v in vel))
-    L.append("fix nve free nve/bpm/sphere")
+    L.append("fix nve free " + ("nve/bpm/sphere" if sc.atom_style == "bpm/sphere" else "nve/sphere"))
     gvec = np.asarray(sc.gravity, float)
     if np.linalg.norm(gvec) > 0:
         gn = float(np.linalg.norm(gvec))

@@ -236,6 +236,9 @@ class NozzleScene:
     shape_seed: int = 0
     # extra keywords appended to the fix cfd/drag line (e.g. a stochastic dispersion model's)
     drag_extra: str = ""
+    # the beads' atom style (vortexfiber.fiber.ATOM_STYLES): "hybrid bond sphere" for LAMMPS builds
+    # without the BPM package (Debian's; docs/engines.md)
+    atom_style: str = "bpm/sphere"
 
     def __post_init__(self) -> None:
         if self.nozzle is None:
@@ -253,6 +256,8 @@ class NozzleScene:
         if not self.shape_noise < 0.1 * self.rod_length:
             raise ValueError(f"shape_noise {self.shape_noise} m is not a small perturbation: keep it below a tenth "
                              f"of the rod length ({0.1 * self.rod_length:g} m)")
+        if self.atom_style not in vf_fiber.ATOM_STYLES:
+            raise ValueError(f"atom_style must be one of {', '.join(vf_fiber.ATOM_STYLES)}, got {self.atom_style!r}")
         if not isinstance(self.drag_extra, str) or "\n" in self.drag_extra or "&" in self.drag_extra:
             raise ValueError(f"drag_extra must be keywords on one line, got {self.drag_extra!r}")
 
@@ -296,8 +301,10 @@ class NozzleScene:
     def variables(self, fib: vf_fiber.Fiber, files: dict[str, str]) -> dict[str, object]:
         """Values of the ``index`` variables of :func:`template` for this scene."""
         return {
+            "vf_beads": "bpm" if self.atom_style == "bpm/sphere" else "hybrid",
             "data": files["data"], "field": files["field"], "meshdir": files["meshdir"],
-            "dumpfile": files["dump"], "dt": f"{self.dt:.6g}", "nsteps": self.nsteps,
+            "dumpfile": files["dump"], "finaldump": files.get("final", "final.dump"), "dt": f"{self.dt:.6g}",
+            "nsteps": self.nsteps,
             "dumpevery": self.every(self.dump_interval), "thermoevery": self.every(self.thermo_interval),
             "nhead": self.n_held(fib), "vdraw": self.draw_speed, "g": self.gravity, "E": f"{self.youngs:g}",
             "nu": self.poisson, "drag": self.drag, "torque": self.torque, "friction": self.friction,

@@ -56,8 +56,14 @@ class SceneFiles:
 
     def variables(self) -> dict[str, str]:
         """Absolute paths as ``index`` variables (to run the script from any folder)."""
-        return {"data": str(self.data), "field": str(self.field), "meshdir": str(self.meshdir),
-                "dumpfile": str(self.dump)}
+        return {"data": str(self.data.resolve()), "field": str(self.field.resolve()),
+                "meshdir": str(self.meshdir.resolve()), "dumpfile": str(self.dump.resolve()),
+                "finaldump": str(self.final_dump.resolve())}
+
+    @property
+    def final_dump(self) -> pathlib.Path:
+        """The state at the end of the run (write_dump, full precision)."""
+        return self.folder / "final.dump"
 
     def scene_info(self) -> dict:
         return json.loads(self.meta.read_text())
@@ -124,7 +130,7 @@ def write(out: str | pathlib.Path, scene: NozzleScene | None = None, force: bool
     meshdir = out / "meshes" / scene.condition
     nz.write(meshdir)
     fib = scene.fiber()
-    data = vf_fiber.write_data(out / "fiber.data", fib, box=scene.box(fib))
+    data = vf_fiber.write_data(out / "fiber.data", fib, box=scene.box(fib), atom_style=scene.atom_style)
     if scene.field_file is None and scene.field_source != "surrogate":
         grid, origin = _cfd_or_file_grid(scene)
         field_path = grid.write_vtk(out / "field.vtk", title=f"vortexfiber CFD field ({origin}), condition "
@@ -193,16 +199,41 @@ def _cfd_or_file_grid(scene: NozzleScene) -> tuple[Grid, str]:
 
 
 def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extra: Sequence[str] = (),
-        paraview: bool = True, progress=None) -> dict:
-    """Run a written scene in this process (``vortexfiber.run.lammps_with_plugin``); returns the final state
-    of the fiber (positions, velocities by atom ID), the wall impacts and the fix outputs. With
-    ``paraview``, the run's ParaView files are written to ``paraview/`` after it (:mod:`vortexfiber.vtkout`).
+        paraview: bool = True, progress=None, engine: str = "pypi", nprocs: int = 1) -> dict:
+    """Run a written scene; returns the final state of the fiber (positions, velocities by atom
+    ID), the wall impacts and the fix outputs. ``engine="pypi"`` on 1 rank runs it in this process
+    (``vortexfiber.run.lammps_with_plugin``); on more ranks, or with ``engine="debian"`` (the
+    ``vortexfiber-lmp`` launcher; the scene must be written with ``atom_style="hybrid bond
+    sphere"``, docs/engines.md), it runs ``run.run_script`` and reads the results from the log and
+    ``final.dump`` (``extra`` commands need the in-process run). With ``paraview``, the run's
+    ParaView files are written to ``paraview/`` after it (:mod:`vortexfiber.vtkout`).
     ``progress``: the progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import progress as vf_progress, run as vf_run
 
     info = files.scene_info()
+    if engine not in vf_run.ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(vf_run.ENGINES)}, got {engine!r}")
+    if engine == "debian" and info["variables"].get("vf_beads", "bpm") != "hybrid":
+        raise ValueError(f"{files.input}: the scene's beads are atom_style bpm/sphere, which Debian's LAMMPS does not "
+                         f"have: write the scene with atom_style='hybrid bond sphere' (scene --atom-style hybrid)")
     display = vf_progress.for_run(False if screen else progress, info["run"]["nsteps"] if nsteps is None else nsteps,
                                   info["run"]["dt"], f"condition {info['condition']}")
+    if engine != "pypi" or nprocs > 1:
+        if extra:
+            raise ValueError("extra commands need the in-process run (engine 'pypi' on 1 rank)")
+        res = _run_script(files, info, nsteps, engine, nprocs, display)
+    else:
+        res = _run_in_process(files, nsteps, screen, extra, display)
+    if paraview:
+        from . import vtkout
+
+        res["paraview"] = vtkout.write_scene(files.folder, force=True).scene
+    return res
+
+
+def _run_in_process(files: SceneFiles, nsteps, screen, extra, display) -> dict:
+    from . import progress as vf_progress, run as vf_run
+
     lmp = vf_run.lammps_with_plugin(screen=screen, log=str(files.log), extra_args=("-nonbuf",) if display else ())
     try:
         for k, v in files.variables().items():
@@ -216,21 +247,39 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
         ids = np.asarray(lmp.numpy.extract_atom("id"))
         order = np.argsort(ids)
         n = lmp.get_natoms()
-        x = np.asarray(lmp.numpy.extract_atom("x"))[:n][order].copy()
-        v = np.asarray(lmp.numpy.extract_atom("v"))[:n][order].copy()
-        res = {
-            "x": x, "v": v, "step": int(lmp.get_thermo("step")), "time": float(lmp.get_thermo("time")),
-            "impacts": outputs.extract(lmp, "wall", "wall/mesh", "impacts_total"),
-            "impacts_housing": outputs.extract(lmp, "wall", "wall/mesh", "impacts", 0, len(WALLS)),
-            "impacts_spindle": outputs.extract(lmp, "wall", "wall/mesh", "impacts", 1, len(WALLS)),
-            "stable_step": outputs.extract(lmp, "br", "beadrod", "dt_stable"),     # the step fix beadrod accepts
-            "stable_step_bending": outputs.extract(lmp, "br", "beadrod", "dt_stable_bending"),  # bending alone
-            "max_reynolds": outputs.extract(lmp, "drag", "cfd/drag", "max_reynolds"),
-        }
+        res = {"x": np.asarray(lmp.numpy.extract_atom("x"))[:n][order].copy(),
+               "v": np.asarray(lmp.numpy.extract_atom("v"))[:n][order].copy(),
+               "step": int(lmp.get_thermo("step")), "time": float(lmp.get_thermo("time"))}
+        res.update({k: outputs.extract(lmp, *ref) for k, ref in _RESULT_OUTPUTS.items()})
     finally:
         lmp.close()
-    if paraview:
-        from . import vtkout
-
-        res["paraview"] = vtkout.write_scene(files.folder, force=True).scene
     return res
+
+
+def _run_script(files: SceneFiles, info: dict, nsteps, engine: str, nprocs: int, display) -> dict:
+    """The scene under ``lmp`` / ``vortexfiber-lmp`` (mpirun with several ranks); the results from
+    the log's last thermo line and final.dump."""
+    from . import run as vf_run
+    from .analysis import thermo_table
+
+    var = files.variables()
+    if nsteps is not None:
+        var["nsteps"] = int(nsteps)
+    vf_run.run_script(files.input, var, nprocs=nprocs, cwd=files.folder, log=str(files.log.resolve()), progress=display,
+                      engine=engine)
+    table = thermo_table(files.log)
+    final = np.loadtxt(files.final_dump, skiprows=9, ndmin=2)
+    res = {"x": final[:, 1:4], "v": final[:, 4:7], "step": int(table["Step"][-1]), "time": float(table["Time"][-1])}
+    res.update({k: float(table[outputs.ref(*ref)][-1]) for k, ref in _RESULT_OUTPUTS.items()})
+    return res
+
+
+# run()'s fix outputs (fix ID, style, name, wall, walls of the fix), all in the nozzle input's thermo line
+_RESULT_OUTPUTS = {
+    "impacts": ("wall", "wall/mesh", "impacts_total"),
+    "impacts_housing": ("wall", "wall/mesh", "impacts", 0, len(WALLS)),
+    "impacts_spindle": ("wall", "wall/mesh", "impacts", 1, len(WALLS)),
+    "stable_step": ("br", "beadrod", "dt_stable"),                 # the step fix beadrod accepts
+    "stable_step_bending": ("br", "beadrod", "dt_stable_bending"),  # bending alone
+    "max_reynolds": ("drag", "cfd/drag", "max_reynolds"),
+}

@@ -1,6 +1,6 @@
 """Scene files: a :class:`vortexfiber.general.Scene` as TOML (docs/scene.md has every key).
 
-Top level: ``name``, ``gravity``; tables ``[run]``, ``[output]``, ``[contact]``, ``[field]``,
+Top level: ``name``, ``gravity``, ``atom_style``; tables ``[run]``, ``[output]``, ``[contact]``, ``[field]``,
 ``[materials.NAME]``; arrays of tables ``[[walls]]`` and ``[[fibers]]`` (a fiber's ends as
 ``first_end = "clamped"`` or ``first_end = {hold = "drawn", beads = 2, velocity = [...]}``).
 A key that is not in the format stops the load with its table and the closest known key;
@@ -14,7 +14,7 @@ import pathlib
 from . import general
 from .materials import Material, closest
 
-TOP = {"name", "gravity", "run", "output", "contact", "field", "materials", "walls", "fibers"}
+TOP = {"name", "gravity", "atom_style", "run", "output", "contact", "field", "materials", "walls", "fibers"}
 RUN = {"duration": "duration", "timestep": "timestep", "dt_factor": "dt_factor", "dtcheck": "dtcheck",
        "strain_max": "strain_max", "speed_max": "speed_max"}
 OUTPUT = {"dump_interval": "dump_interval", "thermo_interval": "thermo_interval", "thermo": "thermo"}
@@ -53,7 +53,7 @@ def from_dict(doc: dict, base: str | pathlib.Path = ".", path: str = "scene") ->
     """A Scene from the parsed TOML document ``doc`` (errors name ``path``)."""
     _check_keys(doc, TOP, "the top level", path)
     kw: dict = {"base": pathlib.Path(base)}
-    for key in ("name", "gravity"):
+    for key in ("name", "gravity", "atom_style"):
         if key in doc:
             kw[key] = doc[key]
     for table, mapping in (("run", RUN), ("output", OUTPUT), ("contact", CONTACT)):

@@ -436,10 +436,11 @@ void FixBeadRod::init()
                       "have {} m: use comm_modify cutoff", 1.2 * rodmax, cut);
 
   // carried orientations turn with the omega of the integrator's half step: before any other
-  // fix changes omega after the integration (fix wall/mesh impacts)
+  // fix changes omega after the integration (fix wall/mesh impacts); another fix beadrod (one
+  // per material) turns its own beads and leaves omega alone
   if (own_orient)
     for (int k = 0; k < modify->nfix && modify->fix[k] != this; k++)
-      if (modify->fmask[k] & POST_INTEGRATE)
+      if ((modify->fmask[k] & POST_INTEGRATE) && strcmp(modify->fix[k]->style, "beadrod") != 0)
         error->all(FLERR, "Fix beadrod {} carries the bead orientations (the atom style has no "
                           "quaternion) and must turn them before fix {} ({}) acts after the "
                           "integration: define fix beadrod first", id, modify->fix[k]->id,
