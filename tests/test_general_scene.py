@@ -196,6 +196,18 @@ def test_random_layout_places_fibers_apart_inside_the_region():
                                                region=(0, 1e-3, 0, 1e-3, 0, 1e-3))]).build()
 
 
+def test_random_layout_keeps_the_fibers_of_one_set_apart_when_crowded():
+    """Thirty 1 mm fibers in a 1.3 mm cube: placed independently, some would cross; every bead
+    must stay two diameters from the beads of every other fiber of the same set."""
+    fibs = general.Scene(fibers=[general.FiberSet(length=1e-3, n_rods=10, layout="random", count=30, seed=1,
+                                                  region=(0, 1.3e-3, 0, 1.3e-3, 0, 1.3e-3))]).build()["fibers"]
+    pts = np.vstack([f.points for f in fibs])
+    owner = np.repeat(np.arange(len(fibs)), [len(f.points) for f in fibs])
+    d = np.linalg.norm(pts[:, None] - pts[None], axis=-1)
+    d[owner[:, None] == owner[None]] = np.inf
+    assert d.min() >= 2 * fibs[0].diameter
+
+
 def test_sliver_is_parallel_and_spaced():
     fibs = general.Scene(fibers=[general.FiberSet(shape="crimped", length=1e-3, amplitude=2e-5, wavelength=4e-4,
                                                   rod_length=1e-4, layout="sliver", count=4, spacing=5e-5,

@@ -449,21 +449,37 @@ class FiberSet:
         return fibs
 
 
-def _placement_test(wall_tris, clear_of, diameter: float):
-    """A test for random placement: clear of every wall and of the beads placed so far."""
-    def accept(p: np.ndarray) -> bool:
-        for tris in wall_tris:
-            dist, behind, _ = stl.wall_clearance(tris, p)
-            if np.any(behind) or np.any(dist < diameter):
-                return False
-        if clear_of:
+class _Clearance:
+    """The placement test of random layouts: a placement is accepted when it is clear of every wall
+    and at least two bead diameters from every bead placed so far. An accepted placement is
+    recorded, so the fibers of one set keep clear of each other too (the beads in a k-d tree,
+    rebuilt when the newer ones, checked directly, pass a thousand)."""
+
+    def __init__(self, wall_tris, diameter: float):
+        self.walls, self.gap = wall_tris, 2.0 * diameter
+        self.tree, self.indexed, self.newer = None, np.empty((0, 3)), []
+
+    def add(self, p: np.ndarray) -> None:
+        self.newer.append(np.asarray(p, float))
+        if sum(len(q) for q in self.newer) > 1000:
             from scipy.spatial import cKDTree
 
-            d, _ = cKDTree(np.vstack(clear_of)).query(p)
-            if np.any(d < 2 * diameter):
+            self.indexed = np.vstack([self.indexed, *self.newer])
+            self.tree, self.newer = cKDTree(self.indexed), []
+
+    def __call__(self, p: np.ndarray) -> bool:
+        for tris in self.walls:
+            dist, behind, _ = stl.wall_clearance(tris, p)
+            if np.any(behind) or np.any(dist < 0.5 * self.gap):
                 return False
+        if self.tree is not None and np.any(self.tree.query(p, distance_upper_bound=self.gap)[0] < self.gap):
+            return False
+        if self.newer:
+            q = np.vstack(self.newer)
+            if np.min(np.sum((p[:, None] - q[None]) ** 2, axis=-1)) < self.gap ** 2:
+                return False
+        self.add(p)
         return True
-    return accept
 
 
 # ------------------------------------------------------------------------------ the scene
@@ -554,16 +570,16 @@ class Scene:
         fix_walls = [(np.concatenate([walls[i] for i in idx]), np.repeat(idx, [len(walls[i]) for i in idx]))
                      for idx in shared.values()]
         fibers, mats, sets = [], [], []
+        placed = _Clearance([t for t, _ in fix_walls], max(fs.material_of(self.materials).diameter
+                                                           for fs in self.fibers))
         for k, fs in enumerate(self.fibers, start=1):
             mat = fs.material_of(self.materials)
-            accept = _placement_test([t for t, _ in fix_walls], [f.points for f in fibers], mat.diameter) \
-                if fs.layout == "random" else None
-            for f in fs.build(mat, accept):
+            for f in fs.build(mat, placed if fs.layout == "random" else None):
                 fibers.append(f)
                 mats.append(mat)
                 sets.append(k)
-                if accept is not None:
-                    accept = _placement_test([t for t, _ in fix_walls], [g.points for g in fibers], mat.diameter)
+                if fs.layout != "random":      # random placements are recorded when accepted
+                    placed.add(f.points)
         free = []       # per fiber: the beads the walls and the drag act on (not the held ones)
         for n, (f, fs) in enumerate(zip(fibers, sets), start=1):
             first, last = self.fibers[fs - 1].first_end, self.fibers[fs - 1].last_end
