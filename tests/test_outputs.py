@@ -28,12 +28,12 @@ def test_names_cover_the_vector(style, cpp, doc):
 
 @pytest.mark.parametrize("n_walls", [1, 2, 3])
 def test_wall_names_cover_the_vector(n_walls):
-    assert _size_vector("fix_wall_mesh.cpp") == "4 * (int) files.size() + 1"
-    assert "Global vector of 4 N_walls + 1 values" in (REPO / "docs" / "fix_wall_mesh.md").read_text()
+    assert _size_vector("fix_wall_mesh.cpp") == "4 * (int) files.size() + 3"
+    assert "Global vector of 4 N_walls + 3 values" in (REPO / "docs" / "fix_wall_mesh.md").read_text()
     got = sorted(outputs.index("wall/mesh", name, w, n_walls) for w in range(n_walls)
                  for name in outputs.WALL_MESH_PER_WALL)
-    got.append(outputs.index("wall/mesh", "rod_impacts", 0, n_walls))
-    assert got == list(range(1, 4 * n_walls + 2))
+    got += [outputs.index("wall/mesh", name, 0, n_walls) for name in ("rod_impacts", "wall_time", "wall_travel")]
+    assert got == list(range(1, 4 * n_walls + 4))
 
 
 def test_documented_examples_and_references():

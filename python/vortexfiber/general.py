@@ -32,6 +32,8 @@ OUTSIDE = ("error", "still", "free")
 FIELD_TYPES = ("uniform", "linear", "grid", "cfd")
 HOLDS = ("free", "clamped", "drawn")
 LAYOUTS = ("single", "random", "sliver")
+MOTIONS = ("linear", "rotate")          # Wall.motion: fix wall/mesh move
+ROTATE_KEYS = ("origin", "axis", "period")
 # builder of each shape and the parameters it takes (besides diameter and density)
 SHAPES = {
     "straight": ("length", "n_rods", "rod_length"),
@@ -89,7 +91,9 @@ def _resolve(base: pathlib.Path, path, what: str) -> pathlib.Path:
 class Wall:
     """One wall: an STL file (``file``, in ``units``, moved by ``offset`` metres) or the inner
     faces of a box (``box``, metres, fluid inside); its contact keywords of ``fix wall/mesh``.
-    Walls do not move (the fix has no wall motion)."""
+    ``motion`` (SI units, from the pose written at time 0): ``None`` (fixed),
+    ``{"linear": [vx, vy, vz]}`` (m/s) or ``{"rotate": {"origin": [x, y, z], "axis": [ax, ay, az],
+    "period": T}}`` (m, any non-zero axis, s per turn, right-hand rule): the fix's ``move``."""
 
     name: str
     file: str | None = None
@@ -102,6 +106,7 @@ class Wall:
     vy: str = "sphere"
     core: float | None = None                       # hertz only: hard-core radius fraction
     rods: bool = True
+    motion: dict | None = None
 
     def check(self) -> None:
         where = f"wall {self.name!r}"
@@ -129,6 +134,39 @@ class Wall:
                 raise ValueError(f"{where} core must be in (0, 1), got {self.core!r}")
         if not isinstance(self.rods, bool):
             raise ValueError(f"{where} rods must be true or false, got {self.rods!r}")
+        self.move_words()
+
+    def move_words(self) -> str:
+        """The ``move`` keyword of its fix wall/mesh (lengths in the wall's ``units``), or ''."""
+        where = f"wall {self.name!r} motion"
+        m = self.motion
+        if m is None:
+            return ""
+        if not isinstance(m, dict) or len(m) != 1 or next(iter(m)) not in MOTIONS:
+            raise ValueError(f"{where} must be a table with one key, linear or rotate "
+                             f"({{linear = [vx, vy, vz]}} or {{rotate = {{origin, axis, period}}}}), got {m!r}")
+        u = UNITS[self.units]
+        num = lambda x: repr(float(x))    # noqa: E731  (exact in the input)
+        if "linear" in m:
+            v = _vec(m["linear"], f"{where} linear (m/s)")
+            return "move linear " + " ".join(num(c / u) for c in v)
+        rot = m["rotate"]
+        if not isinstance(rot, dict):
+            raise ValueError(f"{where} rotate must be a table {{origin, axis, period}}, got {rot!r}")
+        for key in rot:
+            if key not in ROTATE_KEYS:
+                raise ValueError(f"{where} rotate: unknown key {key!r}{materials.closest(key, ROTATE_KEYS)}; "
+                                 f"known keys: {', '.join(ROTATE_KEYS)}")
+        missing = [k for k in ROTATE_KEYS if k not in rot]
+        if missing:
+            raise ValueError(f"{where} rotate needs {', '.join(missing)}")
+        o = _vec(rot["origin"], f"{where} rotate origin (m)")
+        a = _vec(rot["axis"], f"{where} rotate axis")
+        if not np.any(a != 0):
+            raise ValueError(f"{where} rotate axis must not be zero, got {list(rot['axis'])}")
+        period = _positive(rot["period"], f"{where} rotate period (s)")
+        return ("move rotate " + " ".join(num(c / u) for c in o) + " " + " ".join(num(c) for c in a)
+                + f" period {num(period)}")
 
     def triangles(self, base: pathlib.Path) -> np.ndarray:
         """The wall's triangles as the scene writes them: in its ``units``, moved by ``offset``,
@@ -155,6 +193,8 @@ class Wall:
             words.append(f"core {self.core:g}")
         if not self.rods:
             words.append("rods no")
+        if self.motion is not None:
+            words.append(self.move_words())
         return " ".join(words)
 
 

@@ -261,6 +261,29 @@ def write_plate(path: str | pathlib.Path, half: float = 1.0e-3, n: int = 4) -> p
     return write_stl(path, plate(half, n), name="plate")
 
 
+def can(radius: float = 3.0e-3, length: float = 2.0e-3, nseg: int = 48) -> np.ndarray:
+    """Triangles (4 nseg, 3, 3) of a closed cylinder about the z axis, |z| <= length / 2, faceted
+    with ``nseg`` sides (vertices on the circle of ``radius``) and flat ends, normals pointing
+    into it: a container with the fluid inside (for ``fix wall/mesh``)."""
+    if not (radius > 0 and length > 0 and isinstance(nseg, int) and nseg >= 3):
+        raise ValueError(f"can needs radius > 0, length > 0 and nseg >= 3, got {radius!r}, {length!r}, {nseg!r}")
+    a = 2 * np.pi * np.arange(nseg) / nseg
+    ring = np.column_stack([radius * np.cos(a), radius * np.sin(a)])
+    lo, hi = -0.5 * length, 0.5 * length
+    tris = []
+    for k in range(nseg):
+        (x0, y0), (x1, y1) = ring[k], ring[(k + 1) % nseg]
+        A, B, C, D = [x0, y0, lo], [x1, y1, lo], [x1, y1, hi], [x0, y0, hi]
+        tris += [[A, C, B], [A, D, C], [[0.0, 0.0, lo], A, B], [[0.0, 0.0, hi], C, D]]
+    return np.array(tris, float)
+
+
+def write_can(path: str | pathlib.Path, radius: float = 3.0e-3, length: float = 2.0e-3,
+              nseg: int = 48) -> pathlib.Path:
+    """The closed cylinder of :func:`can` (metres): for input_scripts/in.fiber_rotating_cylinder."""
+    return write_stl(path, can(radius, length, nseg), name="can")
+
+
 def box_inside(bounds) -> np.ndarray:
     """Triangles (12, 3, 3) of the six faces of the box (xlo, xhi, ylo, yhi, zlo, zhi), normals
     pointing into the box: a closed container with the fluid inside (for ``fix wall/mesh``)."""

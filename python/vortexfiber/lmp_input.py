@@ -180,7 +180,7 @@ def plan(sc, fibers, mat_list, mat_names, sets) -> dict:
             if not sc.walls:
                 raise ValueError(f"output {item!r}: the scene has no walls (no fix wall/mesh)")
             for wf in wall_fixes:
-                if name in ("impacts_total", "rod_impacts"):
+                if name in ("impacts_total", "rod_impacts", *outputs.WALL_MESH_MOTION):
                     add(name if len(wall_fixes) == 1 else f"{wf['id']}.{name}", wf["id"], style,
                         name, 0, len(wf["walls"]))
                     continue

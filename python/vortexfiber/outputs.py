@@ -8,8 +8,9 @@ reference and :func:`extract` reads a value from a ``lammps`` object by name.
 - ``fix beadrod`` (docs/fix_beadrod.md): scalar ``energy``, a vector of 7;
 - ``fix cfd/drag`` (docs/fix_cfd_drag.md): no scalar, a vector of 8;
 - ``fix wall/mesh`` (docs/fix_wall_mesh.md): scalar ``impacts_total``, a vector of
-  4 N_walls + 1: per wall w (0-based, in the order of the files) ``impacts``, ``impulse_x/y/z``
-  at 4 w + 1..4 w + 4, then ``rod_impacts`` (all walls) at 4 N_walls + 1.
+  4 N_walls + 3: per wall w (0-based, in the order of the files) ``impacts``, ``impulse_x/y/z``
+  at 4 w + 1..4 w + 4, then ``rod_impacts`` (all walls) at 4 N_walls + 1, ``wall_time`` and
+  ``wall_travel`` (keyword move) at 4 N_walls + 2, 4 N_walls + 3.
 """
 from __future__ import annotations
 
@@ -30,9 +31,12 @@ CFD_DRAG = {
 # per wall w (0-based): index 4 w + the entry; cumulative
 WALL_MESH_PER_WALL = {"impacts": 1, "impulse_x": 2, "impulse_y": 3, "impulse_z": 4}   # count, N s
 WALL_MESH_ROD_IMPACTS = "rod_impacts"        # index 4 N_walls + 1: rod impacts of all walls
+# index 4 N_walls + the entry: the walls' time since the fix was defined (s) and their travel
+# (move linear: |V| t in m; move rotate: the angle turned in rad; fixed walls: 0)
+WALL_MESH_MOTION = {"wall_time": 2, "wall_travel": 3}
 
 SCALARS = {"beadrod": "energy", "cfd/drag": None, "wall/mesh": "impacts_total"}
-VECTOR_LENGTH = {"beadrod": len(BEADROD), "cfd/drag": len(CFD_DRAG)}   # wall/mesh: 4 N_walls + 1
+VECTOR_LENGTH = {"beadrod": len(BEADROD), "cfd/drag": len(CFD_DRAG)}   # wall/mesh: 4 N_walls + 3
 STYLES = tuple(SCALARS)
 
 
@@ -50,7 +54,7 @@ def names(style: str, n_walls: int = 1) -> list[str]:
         return scalar + list(BEADROD)
     if style == "cfd/drag":
         return scalar + list(CFD_DRAG)
-    return scalar + list(WALL_MESH_PER_WALL) + [WALL_MESH_ROD_IMPACTS]
+    return scalar + list(WALL_MESH_PER_WALL) + [WALL_MESH_ROD_IMPACTS] + list(WALL_MESH_MOTION)
 
 
 def index(style: str, name: str, wall: int = 0, n_walls: int = 1) -> int | None:
@@ -63,6 +67,8 @@ def index(style: str, name: str, wall: int = 0, n_walls: int = 1) -> int | None:
             raise ValueError(f"wall must be 0..{n_walls - 1} for a fix wall/mesh of {n_walls} walls, got {wall!r}")
         if name == WALL_MESH_ROD_IMPACTS:
             return 4 * n_walls + 1
+        if name in WALL_MESH_MOTION:
+            return 4 * n_walls + WALL_MESH_MOTION[name]
         table, base = WALL_MESH_PER_WALL, 4 * wall
     else:
         table, base = (BEADROD if style == "beadrod" else CFD_DRAG), 0

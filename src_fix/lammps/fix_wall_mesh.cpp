@@ -14,7 +14,10 @@
    forward/reverse comm), with the bead laws at the contact point (vf::rod_impact); with model
    hertz also a spring-dashpot on the rod in post_force (rod_forces).
 
-   Restart: the tallies (restart_global) and, per bead, the hertz contact's impact speed and the
+   Moving walls (move linear|rotate, vf::WallMotion): the mesh stays in its body frame; the beads
+   are taken into it around each sweep and force evaluation (step_to_body, instant_to_body).
+
+   Restart: the tallies and the walls' time (restart_global) and, per bead, the hertz contact's impact speed and the
    last contact force (restart_peratom), so that a run split by write_restart/read_restart
    follows the same trajectory as an uninterrupted one.
 ------------------------------------------------------------------------- */
@@ -63,7 +66,8 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     scale(1.0), core(0.5), estar(0.0), vy_sphere(0.0), rmax(0.0), index_built(0), rods(1),
     rods_active(0), warned_core(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
     legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), skin(0.0), nmax_c(0),
-    usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr)
+    usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr), wall_time(0.0), nmax_f(0),
+    fsave(nullptr)
 {
   if (narg < 4) vf_lammps::missing_args(FLERR, "fix wall/mesh", error);
 
@@ -86,6 +90,8 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     return x;
   };
 
+  std::string move;          // keyword move: linear or rotate, with its numbers (fix units)
+  double mv[7] = {0, 0, 0, 0, 0, 0, 0};
   while (iarg < narg) {
     const std::string key = arg[iarg];
     auto need = [&](int n) {
@@ -148,10 +154,44 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       startcheck = vf_lammps::logical(FLERR, arg[iarg + 1], lmp);
       iarg += 2;
+    } else if (key == "move") {
+      need(1);
+      if (!move.empty()) error->all(FLERR, "Fix wall/mesh keyword move is given twice");
+      move = arg[iarg + 1];
+      if (move == "linear") {
+        if (iarg + 4 >= narg) vf_lammps::missing_args(FLERR, "fix wall/mesh move linear", error);
+        for (int k = 0; k < 3; k++) mv[k] = num(iarg + 2 + k);
+        iarg += 5;
+      } else if (move == "rotate") {
+        if (iarg + 9 >= narg) vf_lammps::missing_args(FLERR, "fix wall/mesh move rotate", error);
+        for (int k = 0; k < 6; k++) mv[k] = num(iarg + 2 + k);
+        if (strcmp(arg[iarg + 8], "period") != 0)
+          error->all(FLERR, "Fix wall/mesh move rotate needs 'period T' after the origin and the "
+                            "axis, got {}", arg[iarg + 8]);
+        mv[6] = num(iarg + 9);
+        iarg += 10;
+      } else {
+        error->all(FLERR, "Fix wall/mesh move must be linear or rotate, got {}", move);
+      }
     } else {
       error->all(FLERR, "Unknown fix wall/mesh keyword {}", key);
     }
   }
+
+  // lengths in the fix's units (velocity: units/s)
+  try {
+    if (move == "linear") {
+      const double v[3] = {mv[0] * scale, mv[1] * scale, mv[2] * scale};
+      motion = vf::WallMotion::linear(v);
+    } else if (move == "rotate") {
+      const double o[3] = {mv[0] * scale, mv[1] * scale, mv[2] * scale};
+      motion = vf::WallMotion::rotate(o, &mv[3], mv[6]);
+    }
+  } catch (std::exception &e) {
+    error->all(FLERR, "Fix wall/mesh {}", e.what());
+  }
+  motion.rotation(0.0, frame_R);
+  step_t0 = 0.0;
 
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix wall/mesh needs per-atom radius, rmass, omega and torque: "
@@ -195,10 +235,13 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4 * (int) files.size() + 1;
+  // then the walls' time and travel (intensive)
+  size_vector = 4 * (int) files.size() + 3;
   global_freq = 1;
   extscalar = 1;
-  extvector = 1;
+  extvector = -1;
+  extlist = new int[size_vector];
+  for (int k = 0; k < size_vector; k++) extlist[k] = k < size_vector - 2 ? 1 : 0;
   peratom_flag = 1;    // per bead: impact speed of its current hertz contact (0 = none)
   size_peratom_cols = 0;
   peratom_freq = 1;
@@ -235,6 +278,8 @@ FixWallMesh::~FixWallMesh()
   memory->destroy(cref);
   memory->destroy(rodclear);
   memory->destroy(travel);
+  memory->destroy(fsave);
+  delete[] extlist;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -256,6 +301,12 @@ void FixWallMesh::init()
   rods_active = rods && atom->molecular == Atom::MOLECULAR && atom->num_bond && atom->bond_atom;
   if (rods_active && domain->triclinic)
     error->all(FLERR, "Fix wall/mesh rod contact does not support triclinic boxes: use rods no");
+  // a ghost bead's body-frame position is its owner's plus the box shift, which a turning
+  // frame does not keep
+  if (rods_active && motion.rotating() &&
+      (domain->xperiodic || domain->yperiodic || domain->zperiodic))
+    error->all(FLERR, "Fix wall/mesh move rotate with rod contact does not support periodic "
+                      "boxes: use boundary f or s, or rods no");
 }
 
 /* ----------------------------------------------------------------------
@@ -436,14 +487,18 @@ void FixWallMesh::setup(int /*vflag*/)
   // nozzle scene); emptied, as the group's beads or their bonds may have changed between runs
   skin = 2.0 * rmax;
   for (int i = 0; i < atom->nlocal; i++) clear_caches(i);
+  // moving walls: the checks and the contact forces in the wall's current pose
+  const bool frame = motion.moving() && (startcheck || hertz());
+  if (frame) instant_to_body(wall_time);
   if (startcheck) check_start();
   if (startcheck && rods_active) check_rods_start();
   warned_core = 0;
   if (hertz()) {
     contact_forces(1);
     if (rods_active) rod_forces(1);
-    stop_on_hertz_error();
   }
+  if (frame) instant_to_world();
+  if (hertz()) stop_on_hertz_error();
 }
 
 /* ----------------------------------------------------------------------
@@ -455,6 +510,10 @@ void FixWallMesh::post_integrate()
   double **x = atom->x, **v = atom->v;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
+  // the wall's time: accumulated step by step (reset_timestep and a changed dt keep it)
+  const double t0 = wall_time;
+  wall_time += dt;
+  if (motion.moving()) step_to_body(t0, wall_time);
   grow_rod_buffers();
   if (rods_active)
     for (int i = 0; i < nlocal; i++) rodmoved[i] = 0.0;
@@ -487,6 +546,7 @@ void FixWallMesh::post_integrate()
     sweep_bead(i, p0, 1.0);
   }
   if (rods_active) rod_contacts();
+  if (motion.moving()) step_to_world(wall_time);
   if (hertz()) stop_on_hertz_error();
 }
 
@@ -679,6 +739,11 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
         vf::copy3(tri[kbest].n, n);
         if (vf::dot3(d, n) > 0.0) vf::scale3(-1.0, n, n);
       }
+      // a turning wall: the impact acts on the velocity relative to the wall at the touch
+      double Rc[3][3], vkeep[3], wkeep[3], vin[3], win[3];
+      const bool turning = motion.rotating();
+      if (turning)
+        touch_velocity(i, step_t0 + dt * (1.0 - tau + sbest * tau), pc, Rc, vkeep, wkeep, vin, win);
       const double vn = -vf::dot3(v[i], n);
       double *tw = &tally[4 * tri[kbest].wall];
       if (hertz() && vimpact[i] > 0.0) {
@@ -702,7 +767,8 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
       }
       const double en = vf::restitution(vn, yield_velocity(i));
       const vf::ImpactResult res = vf::impact(m, radius[i], I, n, v[i], omega[i], en, mat.friction);
-      for (int c2 = 0; c2 < 3; c2++) tw[1 + c2] -= res.J[c2];
+      if (turning) touch_done(i, Rc, vkeep, wkeep, vin, win);
+      tally_impulse(tri[kbest].wall, res.J, turning ? Rc : nullptr);
       vf::copy3(pc, p0);
       tau *= (1.0 - sbest);
       if (tau <= 0.0) break;
@@ -933,7 +999,7 @@ int FixWallMesh::rod_one(int i, int j, int m)
     tw[0] += 1.0;
     tally[4 * files.size()] += 1.0;
   }
-  for (int k = 0; k < 3; k++) tw[1 + k] -= res.J[k];
+  tally_impulse(tri[kbest].wall, res.J);
   return 1;
 }
 
@@ -1000,8 +1066,10 @@ void FixWallMesh::unpack_reverse_comm(int n, int *list, double *buf)
 void FixWallMesh::post_force(int)
 {
   if (hertz()) {
+    if (motion.moving()) instant_to_body(wall_time);
     contact_forces(0);
     if (rods_active) rod_forces(0);
+    if (motion.moving()) instant_to_world();
     stop_on_hertz_error();
   }
 }
@@ -1106,8 +1174,9 @@ void FixWallMesh::contact_forces(int setup)
     }
     fc[CSTEP] = step;
     if (setup) continue;
-    double *tw = &tally[4 * tri[k].wall];
-    for (int c2 = 0; c2 < 3; c2++) tw[1 + c2] -= F[c2] * dt;
+    double J[3];
+    for (int c2 = 0; c2 < 3; c2++) J[c2] = F[c2] * dt;
+    tally_impulse(tri[k].wall, J);
   }
 }
 
@@ -1343,8 +1412,9 @@ void FixWallMesh::rod_forces(int setup)
       }
       rs[RSTEP] = step;
       if (!setup) {
-        double *tw = &tally[4 * tri[kbest].wall];
-        for (int k = 0; k < 3; k++) tw[1 + k] -= F[k] * dt;
+        double J[3];
+        for (int k = 0; k < 3; k++) J[k] = F[k] * dt;
+        tally_impulse(tri[kbest].wall, J);
       }
     }
     for (int k = 0; k < RSLOTS; k++)
@@ -1370,6 +1440,12 @@ double FixWallMesh::compute_scalar()
 
 double FixWallMesh::compute_vector(int n)
 {
+  // the walls' time (s) and travel (linear: |V| t in m; rotate: angle in rad; else 0)
+  const int nt = (int) tally.size();
+  if (n == nt) return wall_time;
+  if (n == nt + 1)
+    return motion.rotating() ? 2.0 * vf::PI * wall_time / motion.period()
+                             : vf::len3(motion.velocity()) * wall_time;    // 0 if fixed
   MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
   return tally_all[n];
 }
@@ -1381,9 +1457,11 @@ double FixWallMesh::compute_vector(int n)
 void FixWallMesh::write_restart(FILE *fp)
 {
   MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  // -(number of walls) marks the layout with the rod impacts after the per-wall tallies
-  std::vector<double> list{-(double) files.size(), (double) tri.size()};
+  // -(number of walls) marks the layout with the rod impacts after the per-wall tallies,
+  // -(number of triangles) - 1 the one with the wall's time after them
+  std::vector<double> list{-(double) files.size(), -(double) tri.size() - 1.0};
   list.insert(list.end(), tally_all.begin(), tally_all.end());
+  list.push_back(wall_time);
   if (comm->me == 0) {
     const int size = (int) (list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -1397,18 +1475,23 @@ void FixWallMesh::restart(char *buf)
   memcpy(head, buf, sizeof(head));
   const int rodcount = head[0] < 0.0;    // written with the rod impact count
   const int nwall = (int) std::fabs(head[0]);
+  const int timed = head[1] < 0.0;    // written with the wall's time
+  const bigint ntri = timed ? (bigint) (-head[1] - 1.0) : (bigint) head[1];
   if (nwall != (int) files.size())
     error->all(FLERR, "Fix wall/mesh {}: the restart file holds the tallies of {} walls, the fix "
                       "has {}: give the same STL files in the same order", id, nwall,
                files.size());
-  if ((bigint) head[1] != (bigint) tri.size() && comm->me == 0)
+  if (ntri != (bigint) tri.size() && comm->me == 0)
     error->warning(FLERR, "Fix wall/mesh {}: the walls had {} triangles when the restart file "
-                          "was written, now {}", id, (bigint) head[1], tri.size());
+                          "was written, now {}", id, ntri, tri.size());
   // the whole sum goes to rank 0: compute_scalar/vector add up the ranks' tallies
   std::fill(tally.begin(), tally.end(), 0.0);
   if (comm->me == 0)
     memcpy(tally.data(), buf + sizeof(head),
            (rodcount ? tally.size() : tally.size() - 1) * sizeof(double));
+  // the wall continues its motion from where it was (files without it: from its start pose)
+  wall_time = 0.0;
+  if (timed) memcpy(&wall_time, buf + sizeof(head) + tally.size() * sizeof(double), sizeof(double));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1533,5 +1616,222 @@ double FixWallMesh::memory_usage()
   return (double) atom->nmax * (1 + NCACHE + RSLOTS * NRS) * sizeof(double) +
       (double) nmax_rod * (5 + NDBUF) * sizeof(double) +
       (double) nmax_c * (sizeof(int) * (1 + KMAX) + sizeof(double) * (KMAX + 4 + RCSLOTS * NRC)) +
-      (double) tri.size() * sizeof(vf::Triangle);
+      (double) tri.size() * sizeof(vf::Triangle) + (double) nmax_f * NFS * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   moving walls. The mesh and the search caches stay in the wall's body frame (its pose at
+   time 0), so the grid, the per-bead triangle lists and the rod edge clearances hold as for a
+   fixed wall; the beads are taken into that frame and back. The impact laws then act on the
+   motion relative to the wall's surface.
+
+   A step (post_integrate) from t0 to t1: each bead's straight world motion x - dt v -> x
+   becomes the straight body-frame motion between its body positions at t0 and t1 (exact for a
+   translation; for a rotation the chord of the relative path, which bends by about
+   |x - o| (omega dt)^2 / 8), with the velocity of that motion; the spin is taken relative to the
+   wall's and turned into the frame of the step's middle. Afterwards the position comes back
+   from the pose at t1, the changes of velocity and spin (the impacts) turned back likewise.
+   A translation adds and subtracts V only, so move linear 0 0 0 is a fixed wall bit for bit.
+------------------------------------------------------------------------- */
+
+void FixWallMesh::grow_frame()
+{
+  if (atom->nmax <= nmax_f) return;
+  nmax_f = atom->nmax;
+  memory->grow(fsave, nmax_f, NFS, "wall/mesh:fsave");
+}
+
+void FixWallMesh::step_to_body(double t0, double t1)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const double *V = motion.velocity();
+  grow_frame();
+  if (!motion.rotating()) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      motion.to_body(t1, x[i], x[i]);
+      for (int k = 0; k < 3; k++) v[i][k] -= V[k];
+    }
+    return;
+  }
+  step_t0 = t0;
+  motion.rotation(0.5 * (t0 + t1), frame_R);
+  double W[3];
+  motion.angular_velocity(W);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *fs = fsave[i];
+    double p0[3], b0[3], b1[3], w[3];
+    vf::copy3(v[i], &fs[SVX]);
+    vf::copy3(omega[i], &fs[SWX]);
+    for (int k = 0; k < 3; k++) p0[k] = x[i][k] - dt * v[i][k];
+    motion.to_body(t0, p0, b0);
+    motion.to_body(t1, x[i], b1);
+    vf::copy3(b1, x[i]);
+    for (int k = 0; k < 3; k++) v[i][k] = (b1[k] - b0[k]) / dt;
+    vf::sub3(omega[i], W, w);
+    vf::unrotate_vector(frame_R, w, omega[i]);
+    vf::copy3(v[i], &fs[SBVX]);
+    vf::copy3(omega[i], &fs[SBWX]);
+  }
+}
+
+void FixWallMesh::step_to_world(double t1)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double *V = motion.velocity();
+  if (!motion.rotating()) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      motion.to_world(t1, x[i], x[i]);
+      for (int k = 0; k < 3; k++) v[i][k] += V[k];
+    }
+    return;
+  }
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *fs = fsave[i];
+    double d[3], dw[3];
+    motion.to_world(t1, x[i], x[i]);
+    vf::sub3(v[i], &fs[SBVX], d);
+    vf::rotate_vector(frame_R, d, dw);
+    vf::add3(&fs[SVX], dw, v[i]);
+    vf::sub3(omega[i], &fs[SBWX], d);
+    vf::rotate_vector(frame_R, d, dw);
+    vf::add3(&fs[SWX], dw, omega[i]);
+  }
+  motion.rotation(0.0, frame_R);
+}
+
+/* ----------------------------------------------------------------------
+   a bead impact on a turning wall at time tc, body position pc: the bead's velocity and spin
+   become its world ones (those of the step with the changes so far) relative to the wall's
+   at the touch, in the body frame (vin, win; the step's chord values are kept in vkeep, wkeep);
+   touch_done then puts the impact's change on the chord for the rest of the step and, turned
+   with the pose at tc, on the world velocity and spin (fsave), which step_to_world returns
+------------------------------------------------------------------------- */
+
+void FixWallMesh::touch_velocity(int i, double tc, const double pc[3], double Rc[3][3],
+                                 double vkeep[3], double wkeep[3], double vin[3], double win[3])
+{
+  double *fs = fsave[i];
+  double d[3], vw[3], ww[3], xw[3], vs[3], W[3];
+  vf::copy3(atom->v[i], vkeep);
+  vf::copy3(atom->omega[i], wkeep);
+  vf::sub3(vkeep, &fs[SBVX], d);
+  vf::rotate_vector(frame_R, d, vw);
+  vf::add3(&fs[SVX], vw, vw);
+  vf::sub3(wkeep, &fs[SBWX], d);
+  vf::rotate_vector(frame_R, d, ww);
+  vf::add3(&fs[SWX], ww, ww);
+  motion.rotation(tc, Rc);
+  motion.to_world(tc, pc, xw);
+  motion.surface_velocity(xw, vs);
+  motion.angular_velocity(W);
+  vf::sub3(vw, vs, d);
+  vf::unrotate_vector(Rc, d, vin);
+  vf::sub3(ww, W, d);
+  vf::unrotate_vector(Rc, d, win);
+  vf::copy3(vin, atom->v[i]);
+  vf::copy3(win, atom->omega[i]);
+}
+
+void FixWallMesh::touch_done(int i, const double Rc[3][3], const double vkeep[3],
+                             const double wkeep[3], const double vin[3], const double win[3])
+{
+  double *fs = fsave[i];
+  double dv[3], dw[3], g[3];
+  vf::sub3(atom->v[i], vin, dv);
+  vf::sub3(atom->omega[i], win, dw);
+  vf::add3(vkeep, dv, atom->v[i]);
+  vf::add3(wkeep, dw, atom->omega[i]);
+  vf::add3(&fs[SBVX], dv, &fs[SBVX]);
+  vf::add3(&fs[SBWX], dw, &fs[SBWX]);
+  vf::rotate_vector(Rc, dv, g);
+  vf::add3(&fs[SVX], g, &fs[SVX]);
+  vf::rotate_vector(Rc, dw, g);
+  vf::add3(&fs[SWX], g, &fs[SWX]);
+}
+
+/* ----------------------------------------------------------------------
+   at time t (start checks, hertz forces): the positions of the group's owned and ghost beads
+   in the wall's pose at t, their velocities relative to the wall's surface velocity there and
+   their spins relative to the wall's, and (rotate) the owned beads' forces and torques, all in
+   the body frame; instant_to_world restores the positions, velocities and spins and turns the
+   forces and torques (with the contact forces added) back
+------------------------------------------------------------------------- */
+
+void FixWallMesh::instant_to_body(double t)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  grow_frame();
+  motion.rotation(t, frame_R);
+  double W[3];
+  motion.angular_velocity(W);
+  for (int i = 0; i < nall; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *fs = fsave[i];
+    vf::copy3(x[i], &fs[SX]);
+    vf::copy3(v[i], &fs[SVX]);
+    vf::copy3(omega[i], &fs[SWX]);
+    double vs[3], r[3];
+    motion.surface_velocity(x[i], vs);
+    motion.to_body(t, x[i], x[i]);
+    vf::sub3(v[i], vs, r);
+    if (!motion.rotating()) {
+      vf::copy3(r, v[i]);
+      continue;
+    }
+    vf::unrotate_vector(frame_R, r, v[i]);
+    vf::sub3(omega[i], W, r);
+    vf::unrotate_vector(frame_R, r, omega[i]);
+    if (i < nlocal) {
+      vf::unrotate_vector(frame_R, f[i], f[i]);
+      vf::unrotate_vector(frame_R, torque[i], torque[i]);
+    }
+  }
+}
+
+void FixWallMesh::instant_to_world()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *fs = fsave[i];
+    vf::copy3(&fs[SX], x[i]);
+    vf::copy3(&fs[SVX], v[i]);
+    vf::copy3(&fs[SWX], omega[i]);
+    if (motion.rotating() && i < nlocal) {
+      vf::rotate_vector(frame_R, f[i], f[i]);
+      vf::rotate_vector(frame_R, torque[i], torque[i]);
+    }
+  }
+  motion.rotation(0.0, frame_R);
+}
+
+/* ----------------------------------------------------------------------
+   impulse J on a bead (body frame) given to wall w: the wall gets -J in the world frame
+------------------------------------------------------------------------- */
+
+void FixWallMesh::tally_impulse(int wall, const double J[3], const double (*R)[3])
+{
+  double *tw = &tally[4 * wall];
+  if (motion.rotating()) {
+    double Jw[3];
+    vf::rotate_vector(R ? R : frame_R, J, Jw);
+    for (int k = 0; k < 3; k++) tw[1 + k] -= Jw[k];
+    return;
+  }
+  for (int k = 0; k < 3; k++) tw[1 + k] -= J[k];
 }

@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    vortexfiber: fix wall/mesh, triangle-mesh (STL) walls with the bead-wall impact model of
    Peng, Chen & Qi (2026) section 2.2. Geometry and contact laws in src_fix/core/trimesh.*,
-   src_fix/core/impact.*; this class is the LAMMPS glue (docs/fix_wall_mesh.md).
+   src_fix/core/impact.*, wall motion in src_fix/core/wall_motion.*; this class is the LAMMPS
+   glue (docs/fix_wall_mesh.md).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_WALL_MESH_H
@@ -11,6 +12,7 @@
 
 #include "impact.h"
 #include "trimesh.h"
+#include "wall_motion.h"
 
 #include <array>
 #include <memory>
@@ -132,6 +134,27 @@ class FixWallMesh : public Fix {
   void contact_forces(int setup);
   void hertz_contact_start(int i, double vin, int wall, const char *where);
   void stop_on_hertz_error();
+
+  // moving walls (keyword move): the mesh and the search caches stay in the wall's body frame
+  // (its pose at time 0); the beads are taken into it for each sweep and force evaluation
+  vf::WallMotion motion;
+  double wall_time;      // s since the fix was defined, advanced by dt each step; in restarts
+  double frame_R[3][3];  // rotation of the body frame into the world frame for this pass
+  enum { SX, SY, SZ, SVX, SVY, SVZ, SWX, SWY, SWZ, SBVX, SBVY, SBVZ, SBWX, SBWY, SBWZ, NFS };
+  int nmax_f;
+  double **fsave;        // per atom: world position, velocity, spin; body velocity and spin
+  void grow_frame();
+  void step_to_body(double t0, double t1);
+  void step_to_world(double t1);
+  void instant_to_body(double t);
+  void instant_to_world();
+  double step_t0;        // the wall's time at the start of this step
+  void touch_velocity(int i, double tc, const double pc[3], double Rc[3][3], double vkeep[3],
+                      double wkeep[3], double vin[3], double win[3]);
+  void touch_done(int i, const double Rc[3][3], const double vkeep[3], const double wkeep[3],
+                  const double vin[3], const double win[3]);
+  // the wall gets -J (R: the pose of J's frame, default frame_R)
+  void tally_impulse(int wall, const double J[3], const double (*R)[3] = nullptr);
 };
 
 }    // namespace LAMMPS_NS
