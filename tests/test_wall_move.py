@@ -220,6 +220,20 @@ def test_turning_paddle_hits_a_bead(lmp, tmp_path):
     np.testing.assert_allclose(w, w_rel + W, rtol=0, atol=1e-8 * omega)
 
 
+def test_wall_time_is_accumulated_per_step(lmp, tmp_path):
+    """The wall's time is the time the fix has run: reset_timestep does not move the wall back,
+    a new timestep counts from then on."""
+    bead_scene(lmp, [_plate(tmp_path)], (1e-4, 2e-4, 5e-4), (0, 0, 0), dt=1e-7,
+               fixargs="move rotate 0 0 0 1 0 0 period 0.5")
+    lmp.command("run 10")
+    lmp.command("reset_timestep 0")
+    lmp.command("timestep 3e-7")
+    lmp.command("run 5")
+    t = 10 * 1e-7 + 5 * 3e-7
+    assert _vector(lmp, 7)[5] == pytest.approx(t, rel=1e-12)
+    assert _vector(lmp, 7)[6] == pytest.approx(2 * math.pi * t / 0.5, rel=1e-12)
+
+
 # ---------------------------------------------------------------- errors
 
 @pytest.mark.parametrize("fixargs,match", [

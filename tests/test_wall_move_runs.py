@@ -1,9 +1,9 @@
 """fix wall/mesh move on a fix beadrod fiber: input_scripts/in.fiber_rotating_cylinder (a fiber
 thrown outwards inside a turning can) runs, its fiber is dragged along by the wall; the same
 trajectory on 1 and 2 ranks (the fiber crosses the sub-domain boundary y = 0), and a run split
-by write_restart/read_restart before the fiber reaches the wall (restart files written on 1
-rank, read on 2) follows the straight run: the wall's time comes back from the restart file.
-move linear 0 0 0 follows the fixed can bit for bit."""
+by write_restart/read_restart between the fiber's first and last impacts (the restart file
+written on 1 rank, read on 2) follows the straight run: the wall's time, and so its pose, comes
+back from the restart file. move linear 0 0 0 follows the fixed can bit for bit."""
 import numpy as np
 import pytest
 
@@ -11,7 +11,7 @@ from conftest import REPO, dump_rows, rel_diff
 from vortexfiber import run
 from vortexfiber.geometry import write_can
 
-STEPS = 2000    # per half; the fiber reaches the wall after about 2900 steps
+STEPS = 80      # per half: 2 beads hit the wall before the split, the other 4 after it
 DT = 2e-8
 SCRIPT = REPO / "input_scripts" / "in.fiber_rotating_cylinder"
 
@@ -19,7 +19,9 @@ SCRIPT = REPO / "input_scripts" / "in.fiber_rotating_cylinder"
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("rotating_cylinder")
-    base = {"repo": REPO, "can": write_can(tmp / "can.stl", 1.5e-3, 1e-3)}
+    # the fiber moved out to 5 um from the wall (the script's default: 290 um), so that two ranks
+    # reach the impacts in few steps
+    base = {"repo": REPO, "can": write_can(tmp / "can.stl", 1.5e-3, 1e-3), "x0": 1.475e-3}
     out = {}
 
     def go(name, nprocs, **extra):
@@ -38,9 +40,10 @@ def runs(tmp_path_factory):
     return out
 
 
-def _thermo_last(log):
+def _thermo_last(log, block=-1):
+    """The last thermo row of a run's thermo block (default: of the last run) as a dict."""
     lines = log.splitlines()
-    k = max(i for i, ln in enumerate(lines) if ln.split()[:1] == ["Step"])
+    k = [i for i, ln in enumerate(lines) if ln.split()[:1] == ["Step"]][block]
     head, last = lines[k].split(), None
     for ln in lines[k + 1:]:
         if ln.startswith("Loop time"):
@@ -58,9 +61,10 @@ def _thermo_first(log):
 def test_fiber_is_dragged_by_the_wall(runs):
     x, v = runs["one"][:, 1:4], runs["one"][:, 4:7]
     th = _thermo_last(runs["one.log"])
-    assert th["f_w"] >= 6                                    # every bead hit the can
-    assert th["f_w[6]"] == pytest.approx(2 * STEPS * DT, rel=1e-12)
-    assert th["f_w[7]"] == pytest.approx(2 * np.pi * 2 * STEPS * DT / 1e-3, rel=1e-12)
+    assert th["f_w"] == 6                                    # every bead hit the can once
+    assert _thermo_last(runs["split.log"], 0)["f_w"] == 2       # two of them before the split
+    assert th["f_w[6]"] == pytest.approx(2 * STEPS * DT, rel=1e-7)      # thermo: 8 digits
+    assert th["f_w[7]"] == pytest.approx(2 * np.pi * 2 * STEPS * DT / 1e-3, rel=1e-7)
     # thrown along +x across y = 0, with no angular momentum about z: the wall's friction gave
     # it angular momentum in the wall's sense (+z)
     th0 = _thermo_first(runs["one.log"])
@@ -93,7 +97,7 @@ def test_linear_zero_is_the_fixed_can(runs):
     assert still["f_w"] >= 6
     # the fixed can gives the fiber no angular momentum about its axis (friction opposes slip)
     assert abs(still["c_lz"]) < 1e-6 * _thermo_last(runs["one.log"])["c_lz"]
-    assert still["f_w[6]"] == pytest.approx(2 * STEPS * DT, rel=1e-12) and still["f_w[7]"] == 0.0
+    assert still["f_w[6]"] == pytest.approx(2 * STEPS * DT, rel=1e-7) and still["f_w[7]"] == 0.0
     # and the turning can gave another trajectory
     assert rel_diff(runs["still"], runs["one"], slice(4, 7)) > 1e-3
 

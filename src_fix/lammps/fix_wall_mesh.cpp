@@ -17,9 +17,9 @@
    Moving walls (move linear|rotate, vf::WallMotion): the mesh stays in its body frame; the beads
    are taken into it around each sweep and force evaluation (step_to_body, instant_to_body).
 
-   Restart: the tallies and the walls' time (restart_global) and, per bead, the hertz contact's impact speed and the
-   last contact force (restart_peratom), so that a run split by write_restart/read_restart
-   follows the same trajectory as an uninterrupted one.
+   Restart: the tallies and the walls' time (restart_global) and, per bead, the hertz contact's
+   impact speed and the last contact force (restart_peratom), so that a run split by
+   write_restart/read_restart follows the same trajectory as an uninterrupted one.
 ------------------------------------------------------------------------- */
 
 #include "fix_wall_mesh.h"
@@ -66,8 +66,8 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     scale(1.0), core(0.5), estar(0.0), vy_sphere(0.0), rmax(0.0), index_built(0), rods(1),
     rods_active(0), warned_core(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
     legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), skin(0.0), nmax_c(0),
-    usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr), wall_time(0.0), nmax_f(0),
-    fsave(nullptr)
+    usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr),
+    wall_time(0.0), nmax_f(0), fsave(nullptr)
 {
   if (narg < 4) vf_lammps::missing_args(FLERR, "fix wall/mesh", error);
 
