@@ -60,11 +60,12 @@ FiberChains order_fibers(const std::vector<RestBead> &beads, const std::vector<i
     }
   out.bytes = by_tag.capacity() * sizeof(by_tag[0]) + pairs.capacity() * sizeof(pairs[0]) +
       (count.capacity() + nbr.capacity()) * sizeof(int);
-  for (const auto &[tag, b] : by_tag) {
+  for (const auto &[tag, b] : by_tag)
     if (beads[b].radius <= 0.0) return fail(RestError::ZERO_RADIUS, tag);
+  for (const auto &[tag, b] : by_tag)
     if (count[b] == 0) return fail(RestError::NO_BOND, tag);
+  for (const auto &[tag, b] : by_tag)
     if (count[b] > 2) return fail(RestError::BRANCH, tag, count[b]);
-  }
   std::vector<std::pair<int, int>>().swap(pairs);
 
   // the chains: prev/next of every bead, from the end with the lower atom ID
@@ -91,33 +92,39 @@ FiberChains order_fibers(const std::vector<RestBead> &beads, const std::vector<i
     if (out.prev[b] < 0 && out.next[b] < 0) return fail(RestError::RING, tag);    // not reached
   out.nchains = (int) chain_start.size();
 
-  // tangents (the chord of the neighbours, the rod at a fiber end: the definition the bead
+  // rest rods
+  for (const auto &[tag, b] : by_tag) {
+    if (out.next[b] < 0) continue;
+    double d[3];
+    delta(beads, b, out.next[b], min_image, d);
+    const double l = len3(d);
+    if (l <= 1.0e-9 * beads[b].radius) return fail(RestError::ZERO_ROD, tag, beads[out.next[b]].tag);
+    out.rodmax = std::max(out.rodmax, l);
+    out.rodmin = std::min(out.rodmin, l);
+  }
+
+  // tangents: the chord of the neighbours (the rod at a fiber end), the definition the bead
   // alignment holds the axis to at run time, so the rest state carries no load whatever the rod
-  // lengths) and parallel-transported material normals, space frame
+  // lengths
   out.tangent.assign(3 * nb, 0.0);
   out.normal.assign(3 * nb, 0.0);
   out.bytes += (out.prev.capacity() + out.next.capacity() + chain_start.capacity()) * sizeof(int) +
       (out.tangent.capacity() + out.normal.capacity()) * sizeof(double);
-  for (int start : chain_start) {
+  for (const auto &[tag, b] : by_tag) {
+    const int p = out.prev[b] >= 0 ? out.prev[b] : b, q = out.next[b] >= 0 ? out.next[b] : b;
+    double *t = &out.tangent[3 * b];
+    delta(beads, p, q, min_image, t);
+    if (normalize3(t) <= 1.0e-9 * beads[b].radius)
+      return fail(RestError::FOLD, tag, beads[p].tag, beads[q].tag);
+  }
+
+  // material normals parallel-transported along each fiber, space frame
+  for (int start : chain_start)
     for (int b = start, a = -1; b >= 0; a = b, b = out.next[b]) {
-      const double r = beads[b].radius;
-      double t[3];
-      if (out.next[b] >= 0) {
-        delta(beads, b, out.next[b], min_image, t);
-        const double l = len3(t);
-        if (l <= 1.0e-9 * r) return fail(RestError::ZERO_ROD, beads[b].tag, beads[out.next[b]].tag);
-        out.rodmax = std::max(out.rodmax, l);
-        out.rodmin = std::min(out.rodmin, l);
-      }
-      const int p = out.prev[b] >= 0 ? out.prev[b] : b, q = out.next[b] >= 0 ? out.next[b] : b;
-      delta(beads, p, q, min_image, t);
-      if (normalize3(t) <= 1.0e-9 * r)
-        return fail(RestError::FOLD, beads[b].tag, beads[p].tag, beads[q].tag);
-      copy3(t, &out.tangent[3 * b]);
+      const double *t = &out.tangent[3 * b];
       if (a < 0) initial_normal(t, &out.normal[3 * b]);
       else transport_normal(&out.tangent[3 * a], t, &out.normal[3 * a], &out.normal[3 * b]);
     }
-  }
   return out;
 }
 

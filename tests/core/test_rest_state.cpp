@@ -12,7 +12,8 @@
 //    fibers in one call give the same rows bit for bit as one ordered fiber per call;
 //  - rest straight: no bending offsets or rest twists, the rest as rest geometry;
 //  - the minimum-image callback is applied to every difference (a fiber across a periodic wall);
-//  - invalid input: each RestError with its bead(s) and text.
+//  - invalid input: each RestError with its bead(s) and text; of two, the first in the order of
+//    RestError (a zero rod of one fiber before a fold of another with lower IDs).
 #include "check.h"
 #include "rest_state.h"
 #include "vec3.h"
@@ -280,6 +281,17 @@ void check_failures()
   check_failure(fold, RestError::FOLD, 2, 1, 3,
                 "bead 2: its neighbours 1 and 3 coincide, so its tangent (their chord) is "
                 "undefined: a fiber cannot fold back onto itself at one bead");
+  // two problems: the first in the order of RestError, whatever the atom IDs, so that any
+  // grouping of whole fibers finds the same first one
+  Fiber both = branch;
+  both.beads[8].radius = 0.0;
+  check_failure(both, RestError::ZERO_RADIUS, 9, 0, 0,
+                "bead 9 has zero radius: the bead diameter is the fiber diameter");
+  Fiber two = fold;
+  const Fiber rod = make_fiber({{0.0, 1.0, 0.0}, {0.0, 1.0, 0.0}}, 10);
+  two.beads.insert(two.beads.end(), rod.beads.begin(), rod.beads.end());
+  two.bonds.insert(two.bonds.end(), rod.bonds.begin(), rod.bonds.end());
+  check_failure(two, RestError::ZERO_ROD, 10, 11, 0, "rod between beads 10 and 11 has zero length");
   // the rod to an atom that is not among the beads is no rod
   Fiber outside = f;
   outside.bonds.insert(outside.bonds.end(), {21, 99});
