@@ -281,13 +281,15 @@ void FixBeadRod::stop_on_failure(const vf::RestFailure &f)
 }
 
 namespace {
-// a bead or a bond of a fiber, on its way to the rank that captures the fiber's rest state
+// a bead of a fiber with (up to two of) its bonds, on its way to the rank that captures the
+// fiber's rest state; a bead with more bonds sends the others in items without a bead
 struct FiberItem {
-  tagint fiber;      // molecule ID
-  tagint tag;        // the bead, or the bond's first atom
-  tagint partner;    // the bond's second atom; 0: a bead
-  int proc;          // the rank that owns the bead
-  double x[3], quat[4], radius;    // a bead's unwrapped position, orientation, radius
+  tagint fiber;         // molecule ID
+  tagint tag;           // the bead
+  tagint partner[2];    // the other atoms of its bonds
+  int nbond;            // how many of partner are set
+  int proc;             // the rank that owns the bead; -1: bonds only
+  double x[3], quat[4], radius;    // the bead's unwrapped position, orientation, radius
 };
 // a bead (partner 0) or a bond end, on its way to the rank of its atom ID: bond partner-tag
 // starts at a bead of molecule `fiber`
@@ -326,39 +328,19 @@ void store_row(const vf::RestRow &r, double *row)
 void FixBeadRod::capture_rest_state()
 {
   const double start = MPI_Wtime();
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  const tagint *tag = atom->tag;
-
-  std::vector<vf::RestBead> mine;
-  std::vector<int64_t> bonds;
-  std::vector<int> local;
-  for (int i = 0; i < nlocal; i++) {
+  std::vector<int> local;    // the group's beads on this rank
+  for (int i = 0; i < atom->nlocal; i++) {
     for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
-    if (!(mask[i] & groupbit)) continue;
-    vf::RestBead b{};
-    b.tag = tag[i];
-    domain->unmap(atom->x[i], atom->image[i], b.x);
-    for (int k = 0; k < 4; k++) b.quat[k] = quat()[i][k];
-    b.radius = atom->radius[i];
-    mine.push_back(b);
-    local.push_back(i);
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
-      bonds.push_back(tag[i]);
-      bonds.push_back(atom->bond_atom[i][m]);
-    }
+    if (atom->mask[i] & groupbit) local.push_back(i);
   }
-  bigint n = (bigint) mine.size(), nall = 0;
+  bigint n = (bigint) local.size(), nall = 0;
   MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nall == 0) error->all(FLERR, "Fix beadrod group {} has no atoms", group->names[igroup]);
-  capture_base = mine.capacity() * sizeof(vf::RestBead) + bonds.capacity() * sizeof(int64_t) +
-      local.capacity() * sizeof(int);
-  capture_peak = capture_base;
+  capture_base = capture_peak = local.capacity() * sizeof(int);
 
   std::string why = molecules_are_fibers(local);
-  if (why.empty()) why = capture_by_fiber(mine, bonds, local);
-  if (!why.empty()) capture_gathered(mine, bonds, local);
+  if (why.empty()) why = capture_by_fiber(local);
+  if (!why.empty()) capture_gathered(local);
 
   double bytes = (double) capture_peak, bytes_max = 0.0, t = MPI_Wtime() - start, t_max = 0.0;
   MPI_Allreduce(&bytes, &bytes_max, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -450,38 +432,48 @@ int FixBeadRod::molecule_check(int n, char *inbuf, int &flag, int *& /*proclist*
 }
 
 /* ----------------------------------------------------------------------
-   By fiber: beads and bonds to the rank of their molecule, rows back to the beads' owners.
-   Returns why the molecule IDs do not name the fibers after all (a molecule of two chains), or
-   "" with the rows filled in. Errors of the fibers stop the run (error->all).
+   By fiber: beads and bonds to the rank of their molecule, rows back to the beads' owners, both
+   ways grouped by rank (so the rendezvous makes no sorted copy). Returns why the molecule IDs do
+   not name the fibers after all (a molecule of two chains), or "" with the rows filled in.
+   Errors of the fibers stop the run (error->all).
 ------------------------------------------------------------------------- */
 
-std::string FixBeadRod::capture_by_fiber(const std::vector<vf::RestBead> &mine,
-                                         const std::vector<int64_t> &bonds,
-                                         const std::vector<int> &local)
+std::string FixBeadRod::capture_by_fiber(const std::vector<int> &local)
 {
-  const tagint *mol = atom->molecule;
+  const tagint *mol = atom->molecule, *tag = atom->tag;
   const int np = comm->nprocs;
-  std::vector<FiberItem> items;
-  std::vector<int> procs;
-  for (size_t b = 0, m = 0; b < mine.size(); b++) {
-    const int i = local[b];
+  std::vector<FiberItem> pending;    // bonds beyond the first two of a bead
+  std::vector<int> count(np, 0);
+  auto item_of = [&](int i) {
     FiberItem it{};
     it.fiber = mol[i];
-    it.tag = (tagint) mine[b].tag;
+    it.tag = tag[i];
     it.proc = comm->me;
-    vf::copy3(mine[b].x, it.x);
-    for (int k = 0; k < 4; k++) it.quat[k] = mine[b].quat[k];
-    it.radius = mine[b].radius;
-    items.push_back(it);
-    procs.push_back((int) (mol[i] % np));
-    for (; m < bonds.size() && bonds[m] == mine[b].tag; m += 2) {    // bead b's bonds
-      FiberItem bond{};
-      bond.fiber = mol[i];
-      bond.tag = (tagint) bonds[m];
-      bond.partner = (tagint) bonds[m + 1];
-      items.push_back(bond);
-      procs.push_back((int) (mol[i] % np));
+    domain->unmap(atom->x[i], atom->image[i], it.x);
+    for (int k = 0; k < 4; k++) it.quat[k] = quat()[i][k];
+    it.radius = atom->radius[i];
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
+      if (it.nbond == 2) {
+        pending.push_back(it);
+        it.proc = -1;
+        it.nbond = 0;
+      }
+      it.partner[it.nbond++] = atom->bond_atom[i][m];
     }
+    return it;
+  };
+  std::vector<FiberItem> items;
+  for (int i : local) items.push_back(item_of(i));
+  items.insert(items.end(), pending.begin(), pending.end());
+  std::vector<FiberItem>().swap(pending);
+  for (const auto &it : items) count[it.fiber % np]++;
+  {    // grouped by destination rank
+    std::vector<int> offset(np, 0);
+    for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + count[p - 1];
+    std::vector<FiberItem> grouped(items.size());
+    for (const auto &it : items) grouped[offset[it.fiber % np]++] = it;
+    items.swap(grouped);
   }
   rv_failure = vf::RestFailure{};
   rv_split[0] = rv_split[1] = rv_split[2] = rv_split[3] = 0;
@@ -491,12 +483,13 @@ std::string FixBeadRod::capture_by_fiber(const std::vector<vf::RestBead> &mine,
   rv_bytes = 0;
   char *out = nullptr;
   const int nout = comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
-                                    sizeof(FiberItem), 0, procs.data(), fiber_rows, 0, out,
+                                    sizeof(FiberItem), 1, count.data(), fiber_rows, 1, out,
                                     (1 + NVAL) * sizeof(double), (void *) this);
-  // the items (twice: the rendezvous sorts a copy by rank), what the rendezvous rank holds,
-  // the rows that come back
-  note_bytes(2 * items.capacity() * sizeof(FiberItem) + procs.capacity() * sizeof(int) +
-             rv_bytes + (bigint) nout * (1 + NVAL) * sizeof(double));
+  // the items and what the rendezvous rank holds: first the items it got, the rows it made and
+  // its work space, then the rows on their way back
+  note_bytes(items.capacity() * sizeof(FiberItem) +
+             std::max(rv_bytes, rv_rowbytes + (bigint) (nout * (1 + NVAL) * sizeof(double))));
+  std::vector<FiberItem>().swap(items);
 
   long long v[4];
   std::copy(rv_split, rv_split + 4, v);
@@ -507,11 +500,11 @@ std::string FixBeadRod::capture_by_fiber(const std::vector<vf::RestBead> &mine,
   stop_on_failure(rv_failure);
 
   std::vector<std::pair<tagint, int>> owner(local.size());    // (atom ID, local index)
-  for (size_t b = 0; b < local.size(); b++) owner[b] = {atom->tag[local[b]], local[b]};
+  for (size_t b = 0; b < local.size(); b++) owner[b] = {tag[local[b]], local[b]};
   std::sort(owner.begin(), owner.end());
   const double *rows = (const double *) out;
   for (int k = 0; k < nout; k++) {
-    const double *r = rows + k * (1 + NVAL);
+    const double *r = rows + (bigint) k * (1 + NVAL);
     auto it = std::lower_bound(owner.begin(), owner.end(),
                                std::pair<tagint, int>{(tagint) r[0], -1});
     if (it == owner.end() || it->first != (tagint) r[0])
@@ -529,27 +522,36 @@ std::string FixBeadRod::capture_by_fiber(const std::vector<vf::RestBead> &mine,
   return "";
 }
 
-// rendezvous: whole fibers; orders each, returns a row (atom ID, NVAL values) per bead
+// rendezvous: whole fibers; orders each and returns a row (atom ID, NVAL values) per bead,
+// grouped by the rank that owns the bead (the rows of a fiber that fails stay zero)
 int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *&outbuf,
                            void *ptr)
 {
   auto *fix = (FixBeadRod *) ptr;
   const auto *in = (const FiberItem *) inbuf;
+  const int np = fix->comm->nprocs;
   std::vector<int> order(n);
   for (int k = 0; k < n; k++) order[k] = k;
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return in[a].fiber < in[b].fiber; });
+  fix->memory->create(proclist, np, "beadrod:proclist");    // rows per owner
+  std::vector<int> offset(np, 0);
+  for (int p = 0; p < np; p++) proclist[p] = 0;
   int nbeads = 0;
-  for (int k = 0; k < n; k++) nbeads += in[k].partner == 0;
-  fix->memory->create(proclist, nbeads, "beadrod:proclist");
-  outbuf = (char *) fix->memory->smalloc((bigint) nbeads * (1 + NVAL) * sizeof(double),
-                                         "beadrod:rows");
+  for (int k = 0; k < n; k++)
+    if (in[k].proc >= 0) {
+      proclist[in[k].proc]++;
+      nbeads++;
+    }
+  for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + proclist[p - 1];
+  const bigint rowbytes = (bigint) nbeads * (1 + NVAL) * sizeof(double);
+  outbuf = (char *) fix->memory->smalloc(rowbytes, "beadrod:rows");
   double *rows = (double *) outbuf;
+  if (rowbytes > 0) memset(outbuf, 0, rowbytes);
   const vf::MinimumImage min_image = [fix](double d[3]) {
     vf_lammps::minimum_image(fix->domain, FLERR, d);
   };
   bigint peak = 0;
-  int m = 0;
   std::vector<vf::RestBead> beads;
   std::vector<int64_t> bonds;
   std::vector<int> owner;
@@ -560,7 +562,7 @@ int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *
     owner.clear();
     for (last = first; last < n && in[order[last]].fiber == fiber; last++) {
       const FiberItem &it = in[order[last]];
-      if (it.partner == 0) {
+      if (it.proc >= 0) {
         vf::RestBead b{};
         b.tag = it.tag;
         vf::copy3(it.x, b.x);
@@ -568,50 +570,67 @@ int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *
         b.radius = it.radius;
         beads.push_back(b);
         owner.push_back(it.proc);
-      } else {
+      }
+      for (int k = 0; k < it.nbond; k++) {
         bonds.push_back(it.tag);
-        bonds.push_back(it.partner);
+        bonds.push_back(it.partner[k]);
       }
     }
     const vf::FiberChains chains = vf::order_fibers(beads, bonds, min_image);
     peak = std::max(peak, (bigint) (chains.bytes + beads.capacity() * sizeof(vf::RestBead) +
-                                    bonds.capacity() * sizeof(int64_t) + owner.capacity() * sizeof(int)));
+                                    bonds.capacity() * sizeof(int64_t) +
+                                    owner.capacity() * sizeof(int)));
+    bool ok = true;
     if (chains.failure.code != vf::RestError::NONE) {
       const vf::RestFailure &f = chains.failure, &g = fix->rv_failure;
       if (g.code == vf::RestError::NONE || f.code < g.code || (f.code == g.code && f.bead < g.bead))
         fix->rv_failure = f;
-      continue;
-    }
-    if (chains.nchains != 1) {
+      ok = false;
+    } else if (chains.nchains != 1) {
       if (fix->rv_split[0] == 0 || fiber < fix->rv_split[0]) {
         fix->rv_split[0] = fiber;
         fix->rv_split[1] = chains.nchains;
       }
-      continue;
+      ok = false;
+    } else {
+      fix->rv_nchains++;
+      fix->rv_rodmax = std::max(fix->rv_rodmax, chains.rodmax);
+      fix->rv_rodmin = std::min(fix->rv_rodmin, chains.rodmin);
     }
-    fix->rv_nchains++;
-    fix->rv_rodmax = std::max(fix->rv_rodmax, chains.rodmax);
-    fix->rv_rodmin = std::min(fix->rv_rodmin, chains.rodmin);
     for (int b = 0; b < (int) beads.size(); b++) {
-      double *r = rows + (bigint) m * (1 + NVAL);
+      double *r = rows + (bigint) (offset[owner[b]]++) * (1 + NVAL);
       r[0] = (double) beads[b].tag;
-      store_row(vf::rest_row(beads, chains, b, fix->rest_straight, min_image), r + 1);
-      proclist[m++] = owner[b];
+      if (ok) store_row(vf::rest_row(beads, chains, b, fix->rest_straight, min_image), r + 1);
     }
   }
-  fix->rv_bytes = (bigint) n * sizeof(FiberItem) + order.capacity() * sizeof(int) +
-      (bigint) nbeads * ((1 + NVAL) * sizeof(double) + sizeof(int)) + peak;
+  fix->rv_bytes = (bigint) n * sizeof(FiberItem) + order.capacity() * sizeof(int) + rowbytes + peak;
+  fix->rv_rowbytes = rowbytes;
   flag = 2;    // new output datums
-  return m;
+  return nbeads;
 }
 
 /* ----------------------------------------------------------------------
    Gathered: every rank holds the whole group's beads and bonds and keeps its own beads' rows
 ------------------------------------------------------------------------- */
 
-void FixBeadRod::capture_gathered(const std::vector<vf::RestBead> &mine,
-                                  const std::vector<int64_t> &bonds, const std::vector<int> &local)
+void FixBeadRod::capture_gathered(const std::vector<int> &local)
 {
+  const tagint *tag = atom->tag;
+  std::vector<vf::RestBead> mine;
+  std::vector<int64_t> bonds;
+  for (int i : local) {
+    vf::RestBead b{};
+    b.tag = tag[i];
+    domain->unmap(atom->x[i], atom->image[i], b.x);
+    for (int k = 0; k < 4; k++) b.quat[k] = quat()[i][k];
+    b.radius = atom->radius[i];
+    mine.push_back(b);
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
+      bonds.push_back(tag[i]);
+      bonds.push_back(atom->bond_atom[i][m]);
+    }
+  }
   int offset = 0;
   const std::vector<vf::RestBead> all = allgather(mine, &offset);
   const std::vector<int64_t> allbonds = allgather(bonds);
@@ -619,7 +638,8 @@ void FixBeadRod::capture_gathered(const std::vector<vf::RestBead> &mine,
     vf_lammps::minimum_image(domain, FLERR, d);
   };
   const vf::FiberChains chains = vf::order_fibers(all, allbonds, min_image);
-  note_bytes(all.capacity() * sizeof(vf::RestBead) + allbonds.capacity() * sizeof(int64_t) +
+  note_bytes(mine.capacity() * sizeof(vf::RestBead) + bonds.capacity() * sizeof(int64_t) +
+             all.capacity() * sizeof(vf::RestBead) + allbonds.capacity() * sizeof(int64_t) +
              chains.bytes);
   stop_on_failure(chains.failure);
   for (size_t b = 0; b < local.size(); b++)

@@ -97,10 +97,8 @@ class FixBeadRod : public Fix {
   void set_orient_identity(int i);
   void capture_rest_state();
   std::string molecules_are_fibers(const std::vector<int> &local);
-  std::string capture_by_fiber(const std::vector<vf::RestBead> &mine,
-                               const std::vector<int64_t> &bonds, const std::vector<int> &local);
-  void capture_gathered(const std::vector<vf::RestBead> &mine, const std::vector<int64_t> &bonds,
-                        const std::vector<int> &local);
+  std::string capture_by_fiber(const std::vector<int> &local);
+  void capture_gathered(const std::vector<int> &local);
   void stop_on_failure(const vf::RestFailure &f);
   void note_bytes(bigint step);
   static int molecule_check(int, char *, int &, int *&, char *&, void *);
@@ -112,6 +110,7 @@ class FixBeadRod : public Fix {
   int rv_nchains;
   double rv_rodmax, rv_rodmin;
   bigint rv_bytes;                  // memory of the rendezvous step on this rank
+  bigint rv_rowbytes;               // of which the rows it returns
   bigint capture_base, capture_peak;
   void restore_from_restart();
   bool check_topology();
