@@ -1,7 +1,7 @@
 """vortexfiber.cfd: the nozzle's flow with OpenFOAM (docs/cfd.md).
 
-The end-to-end test runs a coarse case of condition B (65k cells, 300 SIMPLE iterations, about
-1.5 min on 2 cores) and needs OpenFOAM: CI installs it (.ci/run sets VORTEXFIBER_REQUIRE_OPENFOAM,
+The end-to-end test runs a coarse case of condition B (94k cells, 300 SIMPLE iterations, about
+2 min on 2 cores) and needs OpenFOAM: CI installs it (.ci/run sets VORTEXFIBER_REQUIRE_OPENFOAM,
 so a missing OpenFOAM fails there); elsewhere without OpenFOAM those tests are skipped."""
 from __future__ import annotations
 
@@ -216,7 +216,7 @@ def coarse(tmp_path_factory):
 def test_coarse_case_end_to_end(coarse):
     out, s = coarse
     sol = s["solve"]
-    assert s["mesh_info"]["ok"] and 40000 < s["mesh_info"]["cells"] < 90000
+    assert s["mesh_info"]["ok"] and 70000 < s["mesh_info"]["cells"] < 130000
     assert sol["iterations"] == 300
     assert sol["mass_imbalance"] < 0.01                     # mass balance within 1 %
     f = s["flow"]

@@ -144,12 +144,14 @@ def block_mesh(nozzle: geometry.Nozzle, h_mm: float) -> str:
 
 
 def refinement_regions(nozzle: geometry.Nozzle) -> dict[str, tuple[np.ndarray, np.ndarray, float, int]]:
-    """Cylinders (point1, point2, radius in m, level): chamber, fiber channel and bore at level 2;
-    the spindle tip, the guide needle and each jet orifice at level 3."""
+    """Cylinders (point1, point2, radius in m, level): chamber with the whole conical cavity down to
+    the vortex tube outlet (the wall jet down the cone, mesh study sections y = -1.5 ... -3.5 mm),
+    fiber channel and bore at level 2; the spindle tip, the guide needle and each jet orifice at
+    level 3."""
     nz = nozzle
     y = lambda v: np.array([0.0, v, 0.0]) * MM  # noqa: E731
     reg = {
-        "chamber": (y(-nz.H - 1.55), y(nz.chamber_top + 0.1), (nz.D / 2 + 0.3) * MM, 2),
+        "chamber": (y(nz.y_cone1 - 0.3), y(nz.chamber_top + 0.1), (nz.r_outlet + 0.1) * MM, 2),
         "channel": (y(nz.chamber_top - 0.1), y(nz.y_inlet + 0.1), (nz.inlet_diameter / 2 + 0.1) * MM, 2),
         "bore": (y(nz.y_yarn - 0.05), y(-nz.H + 0.15), (nz.bore_diameter / 2 + 0.1) * MM, 2),
         "tip": (y(-nz.H - 0.3), y(-nz.H + 0.5), (nz.tip_diameter / 2 + 0.25) * MM, 3),
