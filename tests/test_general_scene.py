@@ -13,7 +13,8 @@ from vortexfiber import cli, fiber, general, materials, scenefile
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 EXAMPLES = REPO / "examples"
-CASES = ["duct/duct.toml", "box_fibers/box_fibers.toml", "fluent_export/fluent_export.toml"]
+CASES = ["duct/duct.toml", "box_fibers/box_fibers.toml", "fluent_export/fluent_export.toml",
+         "nozzle_fibers/nozzle_fibers.toml"]
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -206,6 +207,19 @@ def test_random_layout_keeps_the_fibers_of_one_set_apart_when_crowded():
     d = np.linalg.norm(pts[:, None] - pts[None], axis=-1)
     d[owner[:, None] == owner[None]] = np.inf
     assert d.min() >= 2 * fibs[0].diameter
+
+
+def test_nozzle_example_is_ten_fibers_in_the_chamber_on_the_cfd_field():
+    """examples/nozzle_fibers: ten fibers inside nozzle B's twist chamber on the shipped CFD grid
+    (a .npz of vortexfiber cfd read by field type grid)."""
+    from vortexfiber import cfd
+
+    parts = scenefile.load(EXAMPLES / "nozzle_fibers" / "nozzle_fibers.toml").build()
+    assert len(parts["fibers"]) == 10
+    g, ref = parts["grid"], cfd.shipped_field("B", 2e-4)
+    assert np.array_equal(g.velocity, ref.velocity) and np.allclose(g.origin, ref.origin)
+    pts = np.vstack([f.points for f in parts["fibers"]])
+    assert np.all(np.hypot(pts[:, 0], pts[:, 2]) < 3e-3) and np.all((pts[:, 1] > -1.05e-3) & (pts[:, 1] < 1e-3))
 
 
 def test_sliver_is_parallel_and_spaced():

@@ -205,7 +205,7 @@ class Field:
 
     ``type``: ``uniform`` (``velocity``), ``linear`` (``velocity`` + ``gradient`` . (x - ``origin``),
     gradient[i][j] = du_i/dx_j) on a grid over ``bounds`` with ``spacing``; ``grid`` (a field grid
-    .vtk, ``file``); ``cfd`` (a CFD export, ``file``: Fluent ASCII, CSV, VTU..., resampled onto a
+    .vtk, or the .npz of ``vortexfiber cfd`` at ``spacing``, default 0.2 mm, ``file``); ``cfd`` (a CFD export, ``file``: Fluent ASCII, CSV, VTU..., resampled onto a
     grid of ``spacing`` over ``bounds``, default the export's extent). Files are in ``length_scale``
     metres per unit and placed by ``offset`` (m): x_scene = length_scale x_file + offset."""
 
@@ -255,8 +255,10 @@ class Field:
         if self.type in ("grid", "cfd") and np.any(np.asarray(self.velocity, float) != 0):
             raise ValueError(f"field velocity is for the analytic types uniform and linear, not {self.type!r} "
                              f"(the file gives it)")
-        if self.type == "grid" and (self.bounds is not None or self.spacing is not None):
-            raise ValueError("field type 'grid' is used as the file has it: bounds and spacing are for the other types")
+        if self.type == "grid" and (self.bounds is not None or
+                                    (self.spacing is not None and not str(self.file).endswith(".npz"))):
+            raise ValueError("field type 'grid' is used as the file has it: bounds and spacing are for the other "
+                             "types (spacing also picks the resolution of a .npz grid)")
         if self.type in ("uniform", "linear") and (self.length_scale != 1.0 or np.any(np.asarray(self.offset) != 0)):
             raise ValueError(f"field length_scale and offset place a file (types grid and cfd), not type {self.type!r}")
 
@@ -274,7 +276,12 @@ class Field:
             return from_function(lambda p: u0 + (p - x0) @ g.T, b, h, self.density, self.viscosity)
         path = _resolve(base, self.file, f"field {self.type}")
         if self.type == "grid":
-            g0 = read_vtk(path)
+            if path.suffix == ".npz":      # the compact grid of `vortexfiber cfd` (0.1 mm or a multiple)
+                from .cfd import load_from
+
+                g0 = load_from(path, self.spacing or 2e-4)
+            else:
+                g0 = read_vtk(path)
             same = self.length_scale == 1.0
             return Grid(g0.origin * self.length_scale + offset, g0.spacing * self.length_scale, g0.velocity,
                         g0.density, g0.viscosity, g0.omega if same else None, g0.mask, dict(g0.meta), dict(g0.extra))
