@@ -72,8 +72,13 @@ def test_fiber_is_dragged_by_the_wall(runs):
     assert th["c_lz"] > 0
     assert np.all(np.hypot(x[:, 0], x[:, 1]) < 1.5e-3 - 1e-5 * (1 - 1e-6))
     assert np.all(np.abs(x[:, 2]) < 0.5e-3)
-    assert np.all(v[:, 0] < 0)                               # it rebounded
-    assert np.all(v[:, 1] > 0.5)                             # and goes with the wall
+    # the fiber rebounded off the can (mean radial velocity inwards; a single bead can still move
+    # outwards, pulled by its rods) and goes round with the wall (tangential velocity in the
+    # wall's sense, +z)
+    r_hat = x[:, :2] / np.hypot(x[:, 0], x[:, 1])[:, None]
+    t_hat = np.column_stack([-r_hat[:, 1], r_hat[:, 0]])
+    assert np.mean(np.sum(v[:, :2] * r_hat, axis=1)) < 0
+    assert np.mean(np.sum(v[:, :2] * t_hat, axis=1)) > 0.5
 
 
 @pytest.mark.parametrize("name", ["two", "restart"])
