@@ -23,14 +23,15 @@
 
 #include "beadrod.h"
 #include "orientation.h"
+#include "rest_state.h"
 #include "stability.h"
 #include "vec3.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <map>
 #include <mpi.h>
 #include <set>
 #include <vector>
@@ -226,192 +227,427 @@ void FixBeadRod::post_integrate()
 }
 
 /* ----------------------------------------------------------------------
-   the concatenation of every rank's values, in rank order, on every rank
+   the concatenation of every rank's values, in rank order, on every rank; offset: where this
+   rank's values start
 ------------------------------------------------------------------------- */
 
-std::vector<double> FixBeadRod::allgather(const std::vector<double> &in)
+template <class T>
+std::vector<T> FixBeadRod::allgather(const std::vector<T> &in, int *offset)
 {
+  MPI_Datatype item;
+  MPI_Type_contiguous((int) sizeof(T), MPI_BYTE, &item);
+  MPI_Type_commit(&item);
   int n = (int) in.size();
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> out(displs.back() + counts.back());
-  MPI_Allgatherv(in.data(), n, MPI_DOUBLE, out.data(), counts.data(), displs.data(), MPI_DOUBLE,
-                 world);
+  std::vector<T> out(displs.back() + counts.back());
+  MPI_Allgatherv(in.data(), n, item, out.data(), counts.data(), displs.data(), item, world);
+  MPI_Type_free(&item);
+  if (offset) *offset = displs[comm->me];
   return out;
 }
 
+// the peak memory of the rest-state capture: its local buffers and those of one step
+void FixBeadRod::note_bytes(bigint step)
+{
+  capture_peak = std::max(capture_peak, capture_base + step);
+}
+
+// the values of the rank with the smallest key (HUGE_VAL: none) on every rank; whether any had one
+bool FixBeadRod::first_over_ranks(double key, long long vals[4])
+{
+  struct {
+    double key;
+    int rank;
+  } in{key, comm->me}, out{};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  if (out.key == HUGE_VAL) return false;
+  MPI_Bcast(vals, 4, MPI_LONG_LONG, out.rank, world);
+  return true;
+}
+
+// the first failure of the rest state over the ranks (by RestError, then atom ID): error->all
+void FixBeadRod::stop_on_failure(const vf::RestFailure &f)
+{
+  int code = (int) f.code, first = 0;
+  if (f.code == vf::RestError::NONE) code = INT_MAX;
+  MPI_Allreduce(&code, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == INT_MAX) return;
+  long long v[4] = {(long long) f.code, f.bead, f.a, f.b};
+  first_over_ranks(code == first ? (double) f.bead : HUGE_VAL, v);
+  const vf::RestFailure g{(vf::RestError) v[0], v[1], v[2], v[3]};
+  error->all(FLERR, "Fix beadrod " + vf::rest_error_text(g, group->names[igroup]));
+}
+
+namespace {
+// a bead of a fiber with (up to two of) its bonds, on its way to the rank that captures the
+// fiber's rest state; a bead with more bonds sends the others in items without a bead
+struct FiberItem {
+  tagint fiber;         // molecule ID
+  tagint tag;           // the bead
+  tagint partner[2];    // the other atoms of its bonds
+  int nbond;            // how many of partner are set
+  int proc;             // the rank that owns the bead; -1: bonds only
+  double x[3], quat[4], radius;    // the bead's unwrapped position, orientation, radius
+};
+// a bead (partner 0) or a bond end, on its way to the rank of its atom ID: bond partner-tag
+// starts at a bead of molecule `fiber`
+struct MoleculeItem {
+  tagint tag, fiber, partner;
+};
+constexpr int RENDEZVOUS_ALL2ALL = 1;
+
+void store_row(const vf::RestRow &r, double *row)
+{
+  using F = FixBeadRod;
+  row[F::PREV] = (double) r.prev;
+  row[F::NEXT] = (double) r.next;
+  row[F::LPREV] = r.lprev;
+  row[F::LNEXT] = r.lnext;
+  row[F::DPREV] = r.dprev;
+  row[F::DNEXT] = r.dnext;
+  for (int k = 0; k < 3; k++) {
+    row[F::D0X + k] = r.d0[k];
+    row[F::E3X + k] = r.e3[k];
+    row[F::ETAX + k] = r.eta[k];
+  }
+  row[F::PHI0] = r.phi0;
+}
+}    // namespace
+
 /* ----------------------------------------------------------------------
-   Rest state (seed: "the initial state of the fiber's geometry at time 0"): every rank gathers
-   the group's beads and bonds, orders each fiber from its end with the lower atom ID, and fills
-   the rows of its own beads. Material normals start as the z axis projected normal to the first
-   bead's tangent and are parallel-transported along the fiber.
+   Rest state (seed: "the initial state of the fiber's geometry at time 0"), computed by the
+   core (rest_state.h) for whole fibers. By fiber: every fiber (molecule ID) goes to one rank
+   (ID mod nprocs), which orders it and returns each bead's row to the bead's owner, so the
+   memory per rank scales with the beads per rank. When the molecule IDs do not name the fibers
+   (none, 0, a bond between two molecules, a molecule of two chains), every rank gathers the
+   whole group instead and keeps its own beads' rows. Either gives the same rows, bit for bit.
 ------------------------------------------------------------------------- */
 
 void FixBeadRod::capture_rest_state()
 {
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  const tagint *tag = atom->tag;
-
-  constexpr int NB = 9;    // tag, unwrapped x(3), quat(4), radius
-  std::vector<double> mine, mybonds;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double xu[3];
-    domain->unmap(atom->x[i], atom->image[i], xu);
-    mine.push_back((double) tag[i]);
-    for (int k = 0; k < 3; k++) mine.push_back(xu[k]);
-    for (int k = 0; k < 4; k++) mine.push_back(quat()[i][k]);
-    mine.push_back(atom->radius[i]);
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
-      mybonds.push_back((double) tag[i]);
-      mybonds.push_back((double) atom->bond_atom[i][m]);
-    }
+  const double start = MPI_Wtime();
+  std::vector<int> local;    // the group's beads on this rank
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
+    if (atom->mask[i] & groupbit) local.push_back(i);
   }
+  bigint n = (bigint) local.size(), nall = 0;
+  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall == 0) error->all(FLERR, "Fix beadrod group {} has no atoms", group->names[igroup]);
+  capture_base = capture_peak = local.capacity() * sizeof(int);
 
-  const std::vector<double> all = allgather(mine);
-  const std::vector<double> bonds = allgather(mybonds);
+  std::string why = molecules_are_fibers(local);
+  if (why.empty()) why = capture_by_fiber(local);
+  if (!why.empty()) capture_gathered(local);
 
-  const int nb = (int) all.size() / NB;
-  if (nb == 0) error->all(FLERR, "Fix beadrod group {} has no atoms", group->names[igroup]);
-  std::map<tagint, int> index;
-  for (int b = 0; b < nb; b++) index[(tagint) all[NB * b]] = b;
-  auto X = [&](int b) { return &all[NB * b + 1]; };
-  auto Q = [&](int b) { return &all[NB * b + 4]; };
-  auto R = [&](int b) { return all[NB * b + 8]; };
-  auto T = [&](int b) { return (tagint) all[NB * b]; };
-
-  std::vector<std::vector<int>> nbr(nb);
-  for (size_t m = 0; m + 1 < bonds.size(); m += 2) {
-    auto a = index.find((tagint) bonds[m]), b = index.find((tagint) bonds[m + 1]);
-    if (a == index.end() || b == index.end()) continue;
-    for (auto [p, q] : {std::pair<int, int>{a->second, b->second}, {b->second, a->second}})
-      if (std::find(nbr[p].begin(), nbr[p].end(), q) == nbr[p].end()) nbr[p].push_back(q);
-  }
-  for (int b = 0; b < nb; b++) {
-    if (R(b) <= 0.0)
-      error->all(FLERR, "Fix beadrod bead {} has zero radius: the bead diameter is the fiber "
-                        "diameter", T(b));
-    if (nbr[b].empty())
-      error->all(FLERR, "Fix beadrod bead {} has no bond to another bead of group {}: each "
-                        "fiber must be a chain of bonded beads", T(b), group->names[igroup]);
-    if (nbr[b].size() > 2)
-      error->all(FLERR, "Fix beadrod bead {} has {} bonded neighbours: a fiber is an unbranched "
-                        "chain", T(b), nbr[b].size());
-  }
-
-  // delta from bead a to bead b, minimum image (rods are short)
-  auto delta = [&](int a, int b, double d[3]) {
-    vf::sub3(X(b), X(a), d);
-    vf_lammps::minimum_image(domain, FLERR, d);
-  };
-
-  // order the chains: prev/next of every bead, from the end with the lower atom ID
-  std::vector<int> prev(nb, -1), next(nb, -1), visited(nb, 0);
-  std::vector<std::vector<int>> chains;
-  for (const auto &kv : index) {    // increasing atom ID
-    const int start = kv.second;
-    if (visited[start] || nbr[start].size() != 1) continue;
-    std::vector<int> chain{start};
-    visited[start] = 1;
-    int cur = start, last = -1;
-    while (true) {
-      int nxt = -1;
-      for (int q : nbr[cur])
-        if (q != last) nxt = q;
-      if (nxt < 0) break;
-      next[cur] = nxt;
-      prev[nxt] = cur;
-      visited[nxt] = 1;
-      chain.push_back(nxt);
-      last = cur;
-      cur = nxt;
-    }
-    chains.push_back(chain);
-  }
-  for (int b = 0; b < nb; b++)
-    if (!visited[b])
-      error->all(FLERR, "Fix beadrod bead {} belongs to a closed ring of bonds: a fiber needs "
-                        "two free ends", T(b));
-
-  // tangents and parallel-transported material normals (space frame)
-  std::vector<double> tan(3 * nb), eta(3 * nb);
-  rodmax = 0.0;
-  rodmin = HUGE_VAL;
-  for (const auto &chain : chains) {
-    for (size_t k = 0; k < chain.size(); k++) {
-      const int b = chain[k];
-      double t[3];
-      if (next[b] >= 0) {
-        delta(b, next[b], t);
-        const double l = vf::len3(t);
-        if (l <= 1.0e-9 * R(b))
-          error->all(FLERR, "Fix beadrod rod between beads {} and {} has zero length", T(b),
-                     T(next[b]));
-        rodmax = std::max(rodmax, l);
-        rodmin = std::min(rodmin, l);
-      }
-      // the tangent is the chord of the neighbours (the rod at a fiber end): the same
-      // definition the bead alignment holds the axis to at run time, so that the rest state
-      // carries no load whatever the rod lengths
-      const int p = prev[b] >= 0 ? prev[b] : b, q = next[b] >= 0 ? next[b] : b;
-      delta(p, q, t);
-      if (vf::normalize3(t) <= 1.0e-9 * R(b))
-        error->all(FLERR, "Fix beadrod bead {}: its neighbours {} and {} coincide, so its tangent "
-                          "(their chord) is undefined: a fiber cannot fold back onto itself at one "
-                          "bead", T(b), T(p), T(q));
-      vf::copy3(t, &tan[3 * b]);
-      if (k == 0) {
-        vf::initial_normal(t, &eta[3 * b]);
-      } else {
-        const int a = chain[k - 1];
-        vf::transport_normal(&tan[3 * a], t, &eta[3 * a], &eta[3 * b]);
-      }
-    }
-  }
-
-  // rows of this rank's beads
-  const double zero[3] = {0.0, 0.0, 0.0};
-  for (int i = 0; i < nlocal; i++) {
-    double *row = bead[i];
-    for (int k = 0; k < NVAL; k++) row[k] = 0.0;
-    if (!(mask[i] & groupbit)) continue;
-    const int b = index[tag[i]];
-    const int p = prev[b], n = next[b];
-    double dp[3] = {0.0, 0.0, 0.0}, dn[3] = {0.0, 0.0, 0.0};
-    if (p >= 0) {
-      row[PREV] = (double) T(p);
-      delta(b, p, dp);
-      row[LPREV] = vf::len3(dp);
-      row[DPREV] = R(p) + R(b);
-    }
-    if (n >= 0) {
-      row[NEXT] = (double) T(n);
-      delta(b, n, dn);
-      row[LNEXT] = vf::len3(dn);
-      row[DNEXT] = R(n) + R(b);
-    }
-    vf::quat_rotate_inv(Q(b), &tan[3 * b], &row[E3X]);
-    vf::quat_rotate_inv(Q(b), &eta[3 * b], &row[ETAX]);
-    if (rest_straight) continue;
-    if (p >= 0 && n >= 0) {    // rest bending offset, body frame of the central bead
-      const double lam = row[LPREV] / (row[LPREV] + row[LNEXT]);
-      double d0[3];
-      for (int k = 0; k < 3; k++) d0[k] = -((1.0 - lam) * dp[k] + lam * dn[k]);
-      vf::quat_rotate_inv(Q(b), d0, &row[D0X]);
-    }
-    if (n >= 0) {    // rest twist of rod b-n, from the space-frame material frames
-      const vf::RodState si{zero, zero, zero, Q(b), &tan[3 * b], &eta[3 * b]};
-      const vf::RodState sn{dn, zero, zero, Q(n), &tan[3 * n], &eta[3 * n]};
-      row[PHI0] = vf::rod_twist(si, sn);
-    }
-  }
-
-  nfibers = (int) chains.size();
+  double bytes = (double) capture_peak, bytes_max = 0.0, t = MPI_Wtime() - start, t_max = 0.0;
+  MPI_Allreduce(&bytes, &bytes_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&t, &t_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "fix beadrod {}: rest state {} on {} ranks in {:.3g} s, buffers of at "
+                        "most {:.3g} MB per rank\n", id,
+                   why.empty() ? "by fiber (molecule IDs)" : "gathered on every rank (" + why + ")",
+                   comm->nprocs, t_max, bytes_max / 1048576.0);
   natoms_known = atom->natoms;
   nbonds_known = atom->nbonds;
+}
+
+/* ----------------------------------------------------------------------
+   Whether the molecule IDs name the fibers: every bead has one (> 0) and no bond joins beads of
+   two molecules (checked at the rank of the bond's second atom, by a rendezvous on atom IDs).
+   Returns why not, or "" (collective).
+------------------------------------------------------------------------- */
+
+std::string FixBeadRod::molecules_are_fibers(const std::vector<int> &local)
+{
+  if (!atom->molecule_flag) return "the atom style has no molecule IDs";
+  const tagint *mol = atom->molecule, *tag = atom->tag;
+  long long v[4] = {0, 0, 0, 0};
+  double key = HUGE_VAL;
+  for (int i : local)
+    if (mol[i] <= 0 && tag[i] < key) {
+      key = (double) tag[i];
+      v[0] = tag[i];
+      v[1] = mol[i];
+    }
+  if (first_over_ranks(key, v)) return fmt::format("bead {} has molecule ID {}", v[0], v[1]);
+
+  const int np = comm->nprocs;
+  std::vector<MoleculeItem> items;
+  std::vector<int> procs;
+  for (int i : local) {
+    items.push_back({tag[i], mol[i], 0});
+    procs.push_back((int) (tag[i] % np));
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      const tagint j = atom->bond_atom[i][m];
+      items.push_back({j, mol[i], tag[i]});
+      procs.push_back((int) (j % np));
+    }
+  }
+  rv_conflict[0] = rv_conflict[1] = rv_conflict[2] = rv_conflict[3] = 0;
+  rv_bytes = 0;
+  char *out = nullptr;
+  comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
+                   sizeof(MoleculeItem), 0, procs.data(), molecule_check, 0, out, 0, (void *) this);
+  note_bytes(2 * items.capacity() * sizeof(MoleculeItem) + procs.capacity() * sizeof(int) + rv_bytes);
+  key = rv_conflict[0] > 0 ? (double) rv_conflict[0] : HUGE_VAL;
+  std::copy(rv_conflict, rv_conflict + 4, v);
+  if (first_over_ranks(key, v))
+    return fmt::format("the bond between beads {} and {} joins molecules {} and {}", v[0], v[1],
+                       v[2], v[3]);
+  return "";
+}
+
+// rendezvous: the beads of this rank's atom IDs and the bonds that end there; notes the bond
+// joining two molecules with the lowest first bead
+int FixBeadRod::molecule_check(int n, char *inbuf, int &flag, int *& /*proclist*/,
+                               char *& /*outbuf*/, void *ptr)
+{
+  auto *fix = (FixBeadRod *) ptr;
+  const auto *in = (const MoleculeItem *) inbuf;
+  std::vector<std::pair<tagint, tagint>> molecule;    // (atom ID, molecule ID) of the beads here
+  for (int k = 0; k < n; k++)
+    if (in[k].partner == 0) molecule.emplace_back(in[k].tag, in[k].fiber);
+  std::sort(molecule.begin(), molecule.end());
+  for (int k = 0; k < n; k++) {
+    if (in[k].partner == 0) continue;
+    auto it = std::lower_bound(molecule.begin(), molecule.end(),
+                               std::pair<tagint, tagint>{in[k].tag, 0});
+    if (it == molecule.end() || it->first != in[k].tag || it->second == in[k].fiber) continue;
+    const tagint a = std::min(in[k].tag, in[k].partner), b = std::max(in[k].tag, in[k].partner);
+    if (fix->rv_conflict[0] == 0 || a < fix->rv_conflict[0]) {
+      const bool fwd = a == in[k].partner;    // molecule of a first
+      fix->rv_conflict[0] = a;
+      fix->rv_conflict[1] = b;
+      fix->rv_conflict[2] = fwd ? in[k].fiber : it->second;
+      fix->rv_conflict[3] = fwd ? it->second : in[k].fiber;
+    }
+  }
+  fix->rv_bytes = (bigint) n * sizeof(MoleculeItem) + molecule.capacity() * sizeof(molecule[0]);
+  flag = 0;    // nothing goes back
+  return 0;
+}
+
+/* ----------------------------------------------------------------------
+   By fiber: beads and bonds to the rank of their molecule, rows back to the beads' owners, both
+   ways grouped by rank (so the rendezvous makes no sorted copy). Returns why the molecule IDs do
+   not name the fibers after all (a molecule of two chains), or "" with the rows filled in.
+   Errors of the fibers stop the run (error->all).
+------------------------------------------------------------------------- */
+
+std::string FixBeadRod::capture_by_fiber(const std::vector<int> &local)
+{
+  const tagint *mol = atom->molecule, *tag = atom->tag;
+  const int np = comm->nprocs;
+  std::vector<FiberItem> pending;    // bonds beyond the first two of a bead
+  std::vector<int> count(np, 0);
+  auto item_of = [&](int i) {
+    FiberItem it{};
+    it.fiber = mol[i];
+    it.tag = tag[i];
+    it.proc = comm->me;
+    domain->unmap(atom->x[i], atom->image[i], it.x);
+    for (int k = 0; k < 4; k++) it.quat[k] = quat()[i][k];
+    it.radius = atom->radius[i];
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
+      if (it.nbond == 2) {
+        pending.push_back(it);
+        it.proc = -1;
+        it.nbond = 0;
+      }
+      it.partner[it.nbond++] = atom->bond_atom[i][m];
+    }
+    return it;
+  };
+  std::vector<FiberItem> items;
+  for (int i : local) items.push_back(item_of(i));
+  items.insert(items.end(), pending.begin(), pending.end());
+  std::vector<FiberItem>().swap(pending);
+  for (const auto &it : items) count[it.fiber % np]++;
+  {    // grouped by destination rank
+    std::vector<int> offset(np, 0);
+    for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + count[p - 1];
+    std::vector<FiberItem> grouped(items.size());
+    for (const auto &it : items) grouped[offset[it.fiber % np]++] = it;
+    items.swap(grouped);
+  }
+  rv_failure = vf::RestFailure{};
+  rv_split[0] = rv_split[1] = rv_split[2] = rv_split[3] = 0;
+  rv_nchains = 0;
+  rv_rodmax = 0.0;
+  rv_rodmin = HUGE_VAL;
+  rv_bytes = 0;
+  char *out = nullptr;
+  const int nout = comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
+                                    sizeof(FiberItem), 1, count.data(), fiber_rows, 1, out,
+                                    (1 + NVAL) * sizeof(double), (void *) this);
+  // the items and what the rendezvous rank holds: first the items it got, the rows it made and
+  // its work space, then the rows on their way back
+  note_bytes(items.capacity() * sizeof(FiberItem) +
+             std::max(rv_bytes, rv_rowbytes + (bigint) (nout * (1 + NVAL) * sizeof(double))));
+  std::vector<FiberItem>().swap(items);
+
+  long long v[4];
+  std::copy(rv_split, rv_split + 4, v);
+  if (first_over_ranks(rv_split[0] > 0 ? (double) rv_split[0] : HUGE_VAL, v)) {
+    memory->sfree(out);
+    return fmt::format("molecule {} holds {} chains", v[0], v[1]);
+  }
+  stop_on_failure(rv_failure);
+
+  std::vector<std::pair<tagint, int>> owner(local.size());    // (atom ID, local index)
+  for (size_t b = 0; b < local.size(); b++) owner[b] = {tag[local[b]], local[b]};
+  std::sort(owner.begin(), owner.end());
+  const double *rows = (const double *) out;
+  for (int k = 0; k < nout; k++) {
+    const double *r = rows + (bigint) k * (1 + NVAL);
+    auto it = std::lower_bound(owner.begin(), owner.end(),
+                               std::pair<tagint, int>{(tagint) r[0], -1});
+    if (it == owner.end() || it->first != (tagint) r[0])
+      error->one(FLERR, "Fix beadrod {}: rest state of bead {} came to the wrong rank", id,
+                 (tagint) r[0]);
+    std::copy(r + 1, r + 1 + NVAL, bead[it->second]);
+  }
+  memory->sfree(out);
+  if (nout != (int) local.size())
+    error->one(FLERR, "Fix beadrod {}: {} of {} beads got no rest state", id,
+               (int) local.size() - nout, (int) local.size());
+  MPI_Allreduce(&rv_nchains, &nfibers, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&rv_rodmax, &rodmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&rv_rodmin, &rodmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  return "";
+}
+
+// rendezvous: whole fibers; orders each and returns a row (atom ID, NVAL values) per bead,
+// grouped by the rank that owns the bead (the rows of a fiber that fails stay zero)
+int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *&outbuf,
+                           void *ptr)
+{
+  auto *fix = (FixBeadRod *) ptr;
+  const auto *in = (const FiberItem *) inbuf;
+  const int np = fix->comm->nprocs;
+  std::vector<int> order(n);
+  for (int k = 0; k < n; k++) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return in[a].fiber < in[b].fiber; });
+  fix->memory->create(proclist, np, "beadrod:proclist");    // rows per owner
+  std::vector<int> offset(np, 0);
+  for (int p = 0; p < np; p++) proclist[p] = 0;
+  int nbeads = 0;
+  for (int k = 0; k < n; k++)
+    if (in[k].proc >= 0) {
+      proclist[in[k].proc]++;
+      nbeads++;
+    }
+  for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + proclist[p - 1];
+  const bigint rowbytes = (bigint) nbeads * (1 + NVAL) * sizeof(double);
+  outbuf = (char *) fix->memory->smalloc(rowbytes, "beadrod:rows");
+  double *rows = (double *) outbuf;
+  if (rowbytes > 0) memset(outbuf, 0, rowbytes);
+  const vf::MinimumImage min_image = [fix](double d[3]) {
+    vf_lammps::minimum_image(fix->domain, FLERR, d);
+  };
+  bigint peak = 0;
+  std::vector<vf::RestBead> beads;
+  std::vector<int64_t> bonds;
+  std::vector<int> owner;
+  for (int first = 0, last = 0; first < n; first = last) {
+    const tagint fiber = in[order[first]].fiber;
+    beads.clear();
+    bonds.clear();
+    owner.clear();
+    for (last = first; last < n && in[order[last]].fiber == fiber; last++) {
+      const FiberItem &it = in[order[last]];
+      if (it.proc >= 0) {
+        vf::RestBead b{};
+        b.tag = it.tag;
+        vf::copy3(it.x, b.x);
+        for (int k = 0; k < 4; k++) b.quat[k] = it.quat[k];
+        b.radius = it.radius;
+        beads.push_back(b);
+        owner.push_back(it.proc);
+      }
+      for (int k = 0; k < it.nbond; k++) {
+        bonds.push_back(it.tag);
+        bonds.push_back(it.partner[k]);
+      }
+    }
+    const vf::FiberChains chains = vf::order_fibers(beads, bonds, min_image);
+    peak = std::max(peak, (bigint) (chains.bytes + beads.capacity() * sizeof(vf::RestBead) +
+                                    bonds.capacity() * sizeof(int64_t) +
+                                    owner.capacity() * sizeof(int)));
+    bool ok = true;
+    if (chains.failure.code != vf::RestError::NONE) {
+      const vf::RestFailure &f = chains.failure, &g = fix->rv_failure;
+      if (g.code == vf::RestError::NONE || f.code < g.code || (f.code == g.code && f.bead < g.bead))
+        fix->rv_failure = f;
+      ok = false;
+    } else if (chains.nchains != 1) {
+      if (fix->rv_split[0] == 0 || fiber < fix->rv_split[0]) {
+        fix->rv_split[0] = fiber;
+        fix->rv_split[1] = chains.nchains;
+      }
+      ok = false;
+    } else {
+      fix->rv_nchains++;
+      fix->rv_rodmax = std::max(fix->rv_rodmax, chains.rodmax);
+      fix->rv_rodmin = std::min(fix->rv_rodmin, chains.rodmin);
+    }
+    for (int b = 0; b < (int) beads.size(); b++) {
+      double *r = rows + (bigint) (offset[owner[b]]++) * (1 + NVAL);
+      r[0] = (double) beads[b].tag;
+      if (ok) store_row(vf::rest_row(beads, chains, b, fix->rest_straight, min_image), r + 1);
+    }
+  }
+  fix->rv_bytes = (bigint) n * sizeof(FiberItem) + order.capacity() * sizeof(int) + rowbytes + peak;
+  fix->rv_rowbytes = rowbytes;
+  flag = 2;    // new output datums
+  return nbeads;
+}
+
+/* ----------------------------------------------------------------------
+   Gathered: every rank holds the whole group's beads and bonds and keeps its own beads' rows
+------------------------------------------------------------------------- */
+
+void FixBeadRod::capture_gathered(const std::vector<int> &local)
+{
+  const tagint *tag = atom->tag;
+  std::vector<vf::RestBead> mine;
+  std::vector<int64_t> bonds;
+  for (int i : local) {
+    vf::RestBead b{};
+    b.tag = tag[i];
+    domain->unmap(atom->x[i], atom->image[i], b.x);
+    for (int k = 0; k < 4; k++) b.quat[k] = quat()[i][k];
+    b.radius = atom->radius[i];
+    mine.push_back(b);
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
+      bonds.push_back(tag[i]);
+      bonds.push_back(atom->bond_atom[i][m]);
+    }
+  }
+  int offset = 0;
+  const std::vector<vf::RestBead> all = allgather(mine, &offset);
+  const std::vector<int64_t> allbonds = allgather(bonds);
+  const vf::MinimumImage min_image = [this](double d[3]) {
+    vf_lammps::minimum_image(domain, FLERR, d);
+  };
+  const vf::FiberChains chains = vf::order_fibers(all, allbonds, min_image);
+  note_bytes(mine.capacity() * sizeof(vf::RestBead) + bonds.capacity() * sizeof(int64_t) +
+             all.capacity() * sizeof(vf::RestBead) + allbonds.capacity() * sizeof(int64_t) +
+             chains.bytes);
+  stop_on_failure(chains.failure);
+  for (size_t b = 0; b < local.size(); b++)
+    store_row(vf::rest_row(all, chains, offset + (int) b, rest_straight, min_image),
+              bead[local[b]]);
+  nfibers = chains.nchains;
+  rodmax = chains.rodmax;
+  rodmin = chains.rodmin;
 }
 
 /* ---------------------------------------------------------------------- */

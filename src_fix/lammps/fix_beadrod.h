@@ -7,7 +7,9 @@
 #define LMP_FIX_BEADROD_H
 
 #include "fix.h"
+#include "rest_state.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -50,7 +52,8 @@ class FixBeadRod : public Fix {
          ETAX, ETAY, ETAZ, NVAL };
 
  private:
-  std::vector<double> allgather(const std::vector<double> &in);
+  template <class T> std::vector<T> allgather(const std::vector<T> &in, int *offset = nullptr);
+  bool first_over_ranks(double key, long long vals[4]);
   double youngs, shear;                              // E, G
   double tau;                                        // Kelvin-Voigt retardation time
   double scale_user[3];                              // scale/axial, bending, torsion keywords
@@ -93,6 +96,22 @@ class FixBeadRod : public Fix {
   double **quat() const;
   void set_orient_identity(int i);
   void capture_rest_state();
+  std::string molecules_are_fibers(const std::vector<int> &local);
+  std::string capture_by_fiber(const std::vector<int> &local);
+  void capture_gathered(const std::vector<int> &local);
+  void stop_on_failure(const vf::RestFailure &f);
+  void note_bytes(bigint step);
+  static int molecule_check(int, char *, int &, int *&, char *&, void *);
+  static int fiber_rows(int, char *, int &, int *&, char *&, void *);
+  // rest-state capture: results of the rendezvous callbacks on this rank, memory bookkeeping
+  vf::RestFailure rv_failure;    // first failure of this rank's fibers
+  long long rv_conflict[4];      // a bond joining two molecules: its beads and molecules
+  long long rv_split[4];         // a molecule of several chains: its ID and chain count
+  int rv_nchains;
+  double rv_rodmax, rv_rodmin;
+  bigint rv_bytes;                  // memory of the rendezvous step on this rank
+  bigint rv_rowbytes;               // of which the rows it returns
+  bigint capture_base, capture_peak;
   void restore_from_restart();
   bool check_topology();
   void cut_rod(double *row, int side);
