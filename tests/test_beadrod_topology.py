@@ -168,6 +168,40 @@ write_dump all custom ${{out}} id x y z vx vy vz omegax omegay omegaz modify sor
     assert np.abs(rows[1][:, 4:7]).max() > 1e-3    # the pieces move
 
 
+@pytest.mark.parametrize("change,expect", [
+    ("group pair id 6 7\ndelete_bonds pair bond 1 remove\nrun 10",
+     "1 rods removed (the bond of the rod between beads 6 and 7 was deleted)"),
+    ("create_bonds single/bond 1 1 11 special yes\nrun 10", "a new bond joins beads 1 and 11")])
+def test_topology_check_on_two_ranks(tmp_path, change, expect):
+    """The topology is checked pair by pair at a rendezvous rank: a deleted bond in the middle
+    of a fiber split over two ranks, and a new bond between beads on different ranks, are found
+    there and reported by every rank's run alike."""
+    data = fiber.write_data(tmp_path / "f.data", fiber.arc(0.2e-3, 5.0, 10), box=(-2e-3, 2e-3) * 3)
+    script = tmp_path / "in.topo"
+    script.write_text(f"""units si
+atom_style bpm/sphere
+boundary f f f
+processors * 1 1
+atom_modify map array
+comm_modify cutoff 2e-3
+read_data {data} extra/bond/per/atom 2 extra/special/per/atom 4
+bond_style zero
+bond_coeff *
+fix br all beadrod {E_COTTON} nu 0.0
+fix nve all nve/bpm/sphere
+timestep 1e-9
+run 10
+{change}
+""")
+    for n in (1, 2):
+        log = tmp_path / f"log{n}.lammps"
+        proc = run.run_script(script, {}, nprocs=n, cwd=tmp_path, log=str(log), timeout=120, check=False)
+        text = log.read_text() + proc.stdout + proc.stderr
+        assert expect in text, text[-2000:]
+        assert (proc.returncode == 0) == ("removed" in expect)
+    assert "2 by 1 by 1 MPI processor grid" in (tmp_path / "log2.lammps").read_text()
+
+
 def test_two_fixes_on_the_same_beads(lmp, tmp_path):
     setup(lmp, fiber.straight(1e-3, n_rods=10), tmp_path)
     commands(lmp, f"group half id 1:6\nfix br2 half beadrod {E_COTTON} nu 0.0")

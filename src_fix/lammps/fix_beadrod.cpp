@@ -296,6 +296,13 @@ struct FiberItem {
 struct MoleculeItem {
   tagint tag, fiber, partner;
 };
+// a rod (seen from its bead a or b) or a bond between beads a < b, on its way to the rank of a
+struct LinkItem {
+  tagint a, b;
+  int kind;    // ROD_A, ROD_B or BOND
+  int proc;    // the rank that holds it
+};
+enum { ROD_A = 1, ROD_B = 2, BOND = 4 };
 constexpr int RENDEZVOUS_ALL2ALL = 1;
 
 void store_row(const vf::RestRow &r, double *row)
@@ -744,7 +751,8 @@ void FixBeadRod::restore_from_restart()
    bead is gone (deleted, lost, out of the group) or whose bond was deleted is removed and the
    fiber is cut there: the pieces are fibers with their rest states (cut_rod). A new bond
    between beads stops the run (a new rod has no rest state); an atom created outside the
-   fibers carries no rods and is ignored. Returns whether rods were removed.
+   fibers carries no rods and is ignored. Returns whether rods were removed. Checked pair by
+   pair at the rank of the pair's first atom ID (rendezvous), so no rank holds the whole group.
 ------------------------------------------------------------------------- */
 
 bool FixBeadRod::check_topology()
@@ -752,78 +760,129 @@ bool FixBeadRod::check_topology()
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
-  std::vector<double> rows, bonds;
+  const int np = comm->nprocs;
+  // every rod as seen from each of its beads, and every bond between two beads of the group,
+  // to the rank of the pair's first atom ID: the memory per rank scales with its beads
+  std::vector<LinkItem> items;
+  std::vector<int> procs;
+  auto add = [&](tagint t, tagint u, int kind_low, int kind_high) {
+    const tagint a = std::min(t, u), b = std::max(t, u);
+    items.push_back({a, b, t == a ? kind_low : kind_high, comm->me});
+    procs.push_back((int) (a % np));
+  };
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    rows.push_back((double) tag[i]);
-    rows.push_back(bead[i][PREV]);
-    rows.push_back(bead[i][NEXT]);
+    for (int side : {PREV, NEXT})
+      if (bead[i][side] != 0.0) add(tag[i], (tagint) bead[i][side], ROD_A, ROD_B);
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (atom->bond_type[i][m] <= 0) continue;
-      bonds.push_back((double) tag[i]);
-      bonds.push_back((double) atom->bond_atom[i][m]);
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j >= 0 && (mask[j] & groupbit)) add(tag[i], atom->bond_atom[i][m], BOND, BOND);
     }
   }
-  const std::vector<double> all = allgather(rows), allbonds = allgather(bonds);
+  rv_newbond[0] = rv_newbond[1] = rv_newbond[2] = rv_newbond[3] = 0;
+  rv_cut[0] = rv_cut[1] = rv_cut[2] = rv_cut[3] = 0;
+  rv_ncut = 0;
+  char *out = nullptr;
+  const int nout = comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
+                                    sizeof(LinkItem), 0, procs.data(), link_check, 0, out,
+                                    sizeof(LinkItem), (void *) this);
+  std::vector<LinkItem>().swap(items);
 
-  using Pair = std::pair<tagint, tagint>;
-  auto pair = [](tagint a, tagint b) { return a < b ? Pair{a, b} : Pair{b, a}; };
-  std::set<tagint> present;
-  std::set<Pair> rods, now;
-  for (size_t m = 0; m < all.size(); m += 3) present.insert((tagint) all[m]);
-  for (size_t m = 0; m + 1 < allbonds.size(); m += 2) {
-    const tagint a = (tagint) allbonds[m], b = (tagint) allbonds[m + 1];
-    if (present.count(a) && present.count(b)) now.insert(pair(a, b));
+  long long v[4];
+  std::copy(rv_newbond, rv_newbond + 4, v);
+  if (first_over_ranks(rv_newbond[0] > 0 ? (double) rv_newbond[0] : HUGE_VAL, v)) {
+    memory->sfree(out);
+    error->all(FLERR, "Fix beadrod {}: a new bond joins beads {} and {} since the rest state was "
+                      "captured, and a new rod has no rest state: unfix the fix and define it "
+                      "again to capture a new one", id, v[0], v[1]);
   }
-  // rods that are gone: a partner that left the group, or a deleted bond
-  std::set<Pair> cut;
-  std::string first;
-  for (size_t m = 0; m < all.size(); m += 3) {
-    const tagint t = (tagint) all[m];
-    for (int k : {1, 2}) {
-      const tagint u = (tagint) all[m + k];
-      if (u == 0) continue;
-      rods.insert(pair(t, u));
-      if (!present.count(u)) {
-        cut.insert(pair(t, u));
-        if (first.empty())
-          first = fmt::format("bead {}, the rod partner of bead {}, is gone (deleted, lost or "
-                              "removed from group {})", u, t, group->names[igroup]);
-      } else if (!now.count(pair(t, u))) {
-        cut.insert(pair(t, u));
-        if (first.empty())
-          first = fmt::format("the bond of the rod between beads {} and {} was deleted",
-                              std::min(t, u), std::max(t, u));
+  int ncut = 0;
+  MPI_Allreduce(&rv_ncut, &ncut, 1, MPI_INT, MPI_SUM, world);
+  if (ncut > 0) {
+    const auto *cut = (const LinkItem *) out;
+    for (int k = 0; k < nout; k++)
+      for (tagint t : {cut[k].a, cut[k].b}) {
+        const int i = atom->map(t);
+        if (i < 0 || i >= nlocal || !(mask[i] & groupbit)) continue;
+        const tagint u = t == cut[k].a ? cut[k].b : cut[k].a;
+        for (int side : {PREV, NEXT})
+          if ((tagint) bead[i][side] == u) cut_rod(bead[i], side);
       }
-    }
-  }
-  for (const auto &b : now)
-    if (!rods.count(b))
-      error->all(FLERR, "Fix beadrod {}: a new bond joins beads {} and {} since the rest state was "
-                        "captured, and a new rod has no rest state: unfix the fix and define it "
-                        "again to capture a new one", id, b.first, b.second);
-
-  if (!cut.empty()) {
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      for (int side : {PREV, NEXT}) {
-        const tagint u = (tagint) bead[i][side];
-        if (u != 0 && cut.count(pair(tag[i], u))) cut_rod(bead[i], side);
-      }
-    }
+    std::copy(rv_cut, rv_cut + 4, v);
+    first_over_ranks(rv_cut[0] > 0 ? (double) rv_cut[0] : HUGE_VAL, v);
+    const std::string first =
+        v[2] == 0 ? fmt::format("the bond of the rod between beads {} and {} was deleted", v[0], v[1])
+                  : fmt::format("bead {}, the rod partner of bead {}, is gone (deleted, lost or "
+                                "removed from group {})", v[2], v[2] == v[0] ? v[1] : v[0],
+                                group->names[igroup]);
     int n = 0;
     for (int i = 0; i < nlocal; i++)
       if ((mask[i] & groupbit) && bead[i][PREV] == 0.0 && bead[i][NEXT] != 0.0) n++;
     MPI_Allreduce(&n, &nfibers, 1, MPI_INT, MPI_SUM, world);
     if (comm->me == 0)
       utils::logmesg(lmp, "fix beadrod {}: {} rods removed ({}{}): the fibers are cut there and "
-                          "keep their rest states; now {} fibers\n", id, cut.size(), first,
-                     cut.size() > 1 ? ", ..." : "", nfibers);
+                          "keep their rest states; now {} fibers\n", id, ncut, first,
+                     ncut > 1 ? ", ..." : "", nfibers);
     checked = 0;    // the time-step check is redone
   }
+  memory->sfree(out);
   natoms_known = atom->natoms;
   nbonds_known = atom->nbonds;
-  return !cut.empty();
+  return ncut > 0;
+}
+
+// rendezvous: the rods and bonds of the pairs whose first atom ID maps here. A rod stays when
+// both its beads hold it and a bond joins them; a bond without a rod is new. Returns the rods
+// to cut to the ranks that hold them; notes the first cut and the first new bond (lowest pair).
+int FixBeadRod::link_check(int n, char *inbuf, int &flag, int *&proclist, char *&outbuf,
+                           void *ptr)
+{
+  auto *fix = (FixBeadRod *) ptr;
+  const auto *in = (const LinkItem *) inbuf;
+  std::vector<int> order(n);
+  for (int k = 0; k < n; k++) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](int x, int y) {
+    return in[x].a < in[y].a || (in[x].a == in[y].a && in[x].b < in[y].b);
+  });
+  std::vector<LinkItem> back;
+  std::vector<int> dest;
+  for (int first = 0, last = 0; first < n; first = last) {
+    const tagint a = in[order[first]].a, b = in[order[first]].b;
+    int kinds = 0;
+    for (last = first; last < n && in[order[last]].a == a && in[order[last]].b == b; last++)
+      kinds |= in[order[last]].kind;
+    const bool rod = kinds & (ROD_A | ROD_B);
+    if (!rod) {    // a bond that is no rod
+      if (fix->rv_newbond[0] == 0 || a < fix->rv_newbond[0] ||
+          (a == fix->rv_newbond[0] && b < fix->rv_newbond[1])) {
+        fix->rv_newbond[0] = a;
+        fix->rv_newbond[1] = b;
+      }
+      continue;
+    }
+    if ((kinds & ROD_A) && (kinds & ROD_B) && (kinds & BOND)) continue;    // intact
+    fix->rv_ncut++;    // rods cut
+    const tagint gone = !(kinds & ROD_A) ? a : !(kinds & ROD_B) ? b : 0;    // 0: bond deleted
+    if (fix->rv_cut[0] == 0 || a < fix->rv_cut[0] ||
+        (a == fix->rv_cut[0] && b < fix->rv_cut[1])) {
+      fix->rv_cut[0] = a;
+      fix->rv_cut[1] = b;
+      fix->rv_cut[2] = gone;
+    }
+    for (int k = first; k < last; k++)
+      if (in[order[k]].kind != BOND) {
+        back.push_back({a, b, 0, in[order[k]].proc});
+        dest.push_back(in[order[k]].proc);
+      }
+  }
+  const int nout = (int) back.size();
+  fix->memory->create(proclist, std::max(nout, 1), "beadrod:proclist");
+  std::copy(dest.begin(), dest.end(), proclist);
+  outbuf = (char *) fix->memory->smalloc(std::max(nout, 1) * sizeof(LinkItem), "beadrod:cuts");
+  if (nout > 0) memcpy(outbuf, back.data(), nout * sizeof(LinkItem));
+  flag = 2;    // new output datums
+  return nout;
 }
 
 /* ----------------------------------------------------------------------

@@ -103,11 +103,16 @@ class FixBeadRod : public Fix {
   void note_bytes(bigint step);
   static int molecule_check(int, char *, int &, int *&, char *&, void *);
   static int fiber_rows(int, char *, int &, int *&, char *&, void *);
+  static int link_check(int, char *, int &, int *&, char *&, void *);
   // rest-state capture: results of the rendezvous callbacks on this rank, memory bookkeeping
   vf::RestFailure rv_failure;    // first failure of this rank's fibers
   long long rv_conflict[4];      // a bond joining two molecules: its beads and molecules
   long long rv_split[4];         // a molecule of several chains: its ID and chain count
   int rv_nchains;
+  // topology check: rods to cut on this rendezvous rank, the first of them (beads, gone bead;
+  // gone 0: bond deleted), the first new bond
+  int rv_ncut;
+  long long rv_cut[4], rv_newbond[4];
   double rv_rodmax, rv_rodmin;
   bigint rv_bytes;                  // memory of the rendezvous step on this rank
   bigint rv_rowbytes;               // of which the rows it returns
