@@ -5,7 +5,9 @@ along the crimp, rods of 0.1 mm: 109 beads) at random positions and orientations
 simple shear (u_x = 2000 1/s x z, drag law ``paper``), under gravity, with bead-bead contact
 between the fibers (``pair_style granular``, bonded neighbours excluded) and the six box walls
 (``fix wall/mesh``). The box grows with N so that the fibers fill it alike (the same volume per
-fiber). One fiber without contact (no pair style) in the same box is the peer.
+fiber). One fiber without contact (no pair style) in the same box is the peer of the cost per
+bead-step; the largest case without this project's fixes (LAMMPS's pair, neighbour lists,
+communication and integration alone) is the peer of the 2-rank speed-up.
 
 Each case runs ``--steps`` steps under ``lmp`` (``mpirun -np 2 lmp`` for 2 ranks) from the
 written scene; the cases alternate within a round and the rounds repeat them; a case's time is
@@ -53,8 +55,8 @@ def box_scene(n_fibers: int, contact: bool, steps: int) -> general.Scene:
         dump_interval=steps * 2.5e-8, thermo_interval=steps * 2.5e-8)
 
 
-def run_case(files, nprocs: int) -> dict:
-    cmd = [sys.executable, "-c", _RSS] + run._command("pypi", nprocs) + ["-in", "in.scene", "-log", "log.lammps"]
+def run_case(files, nprocs: int, inp: str = "in.scene") -> dict:
+    cmd = [sys.executable, "-c", _RSS] + run._command("pypi", nprocs) + ["-in", inp, "-log", "log.lammps"]
     p = subprocess.run(cmd, cwd=files.folder, capture_output=True, text=True)
     log = (files.folder / "log.lammps").read_text(errors="replace")
     if p.returncode != 0:
@@ -63,6 +65,61 @@ def run_case(files, nprocs: int) -> dict:
     mem = re.findall(r"Per MPI rank memory allocat\w+ \(min/avg/max\) = \S+ \| \S+ \| (\S+) Mbytes", log)
     rss = int(re.search(r"MAXRSS_KB (\d+)", p.stdout).group(1))
     return {"loop": loop, "lammps_mb": float(mem[-1]) if mem else float("nan"), "rss_mb": rss / 1024}
+
+
+def lammps_only(files) -> None:
+    """The peer for the 2-rank speed-up: the same scene without this project's fixes (beadrod,
+    cfd/drag, wall/mesh) and gravity: LAMMPS's own pair, neighbour, communication and integration."""
+    ours = ("fix br ", "fix drag ", "fix wall ", "fix grav ")
+    inp = files.folder / "in.scene"
+    lines = [ln for ln in inp.read_text().splitlines() if not ln.startswith(ours)]
+    lines = [ln.split(" f_br")[0] if ln.startswith("thermo_style") else ln for ln in lines]
+    (files.folder / "in.lammps_only").write_text("\n".join(lines) + "\n")
+
+
+def measure(fibers, steps: int, rounds: int, tmp: Path, peer_lammps: bool = True) -> tuple[dict, float]:
+    """Cost per bead-step and memory of each case on 1 and 2 ranks. Returns the rows (by case
+    name) and the single fiber's cost (s per bead-step, 1 rank)."""
+    cases = {("1 fiber, no contact", 1): box_scene(1, False, steps)}
+    for n in fibers:
+        cases[(f"{n} fibers", n)] = box_scene(n, True, steps)
+    written = {k: sc.write(tmp / sc.name) for k, sc in cases.items()}
+    beads = {k: sum(f["beads"] for f in w.info()["fibers"]) for k, w in written.items()}
+    runs = [(k, "in.scene") for k in written]
+    if peer_lammps:
+        big = ("%d fibers" % max(fibers), max(fibers))
+        lammps_only(written[big])
+        runs.append((big, "in.lammps_only"))
+    times = {(k, inp, np): [] for k, inp in runs for np in (1, 2)}
+    mem = {}
+    for r in range(rounds):
+        order = list(times) if r % 2 == 0 else list(times)[::-1]
+        for k, inp, np in order:
+            res = run_case(written[k], np, inp)
+            times[(k, inp, np)].append(res["loop"])
+            mem[(k, inp, np)] = res
+    one = ("1 fiber, no contact", 1)
+    peer = statistics.median(times[(one, "in.scene", 1)]) / (steps * beads[one])
+    out = {}
+    for k, inp in runs:
+        name = k[0] if inp == "in.scene" else k[0] + ", LAMMPS's parts only"
+        t1 = statistics.median(times[(k, inp, 1)]) / (steps * beads[k])
+        t2 = statistics.median(times[(k, inp, 2)]) / (steps * beads[k])
+        m1, m2 = mem[(k, inp, 1)], mem[(k, inp, 2)]
+        out[name] = {"beads": beads[k], "us1": t1 * 1e6, "us2": t2 * 1e6, "speedup": t1 / t2,
+                     "ratio": t1 / peer, "rss1": m1["rss_mb"], "rss2": m2["rss_mb"],
+                     "lammps1": m1["lammps_mb"], "lammps2": m2["lammps_mb"]}
+    return out, peer
+
+
+def print_table(out: dict) -> None:
+    print("| case | beads | us per bead-step, 1 rank | ratio to 1 fiber | 2 ranks | speed-up 2/1 | "
+          "max RSS per rank (MB), 1 / 2 ranks | LAMMPS MB per rank, 1 / 2 | kB per bead (RSS, 1 rank) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for name, o in out.items():
+        print(f"| {name} | {o['beads']} | {o['us1']:.3f} | {o['ratio']:.2f} | {o['us2']:.3f} | {o['speedup']:.2f} | "
+              f"{o['rss1']:.0f} / {o['rss2']:.0f} | {o['lammps1']:.1f} / {o['lammps2']:.1f} | "
+              f"{o['rss1'] * 1024 / o['beads']:.2f} |")
 
 
 def main() -> None:
@@ -76,40 +133,14 @@ def main() -> None:
     if args.quick:
         args.steps, args.rounds = 100, 1
     with tempfile.TemporaryDirectory() as tmpdir:
-        tmp = Path(tmpdir)
-        cases = {("1 fiber, no contact", 1): box_scene(1, False, args.steps)}
-        for n in args.fibers:
-            cases[(f"{n} fibers", n)] = box_scene(n, True, args.steps)
-        written = {k: sc.write(tmp / sc.name) for k, sc in cases.items()}
-        beads = {k: sum(f["beads"] for f in w.info()["fibers"]) for k, w in written.items()}
-        times = {(k, np): [] for k in written for np in (1, 2)}
-        mem = {}
-        for r in range(args.rounds):
-            order = list(times) if r % 2 == 0 else list(times)[::-1]
-            for k, np in order:
-                res = run_case(written[k], np)
-                times[(k, np)].append(res["loop"])
-                mem[(k, np)] = res
-    peer = statistics.median(times[(("1 fiber, no contact", 1), 1)]) / (args.steps * beads[("1 fiber, no contact", 1)])
+        out, peer = measure(args.fibers, args.steps, args.rounds, Path(tmpdir))
     print(f"{args.steps} steps x {args.rounds} rounds per case, dt 2.5e-8 s; time = median Loop time (wall clock)\n")
-    print("| case | beads | us per bead-step, 1 rank | ratio to 1 fiber | 2 ranks | speed-up 2/1 | "
-          "max RSS per rank (MB), 1 / 2 ranks | LAMMPS MB per rank, 1 / 2 | kB per bead (RSS, 1 rank) |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
-    out = {}
-    for k in written:
-        t1 = statistics.median(times[(k, 1)]) / (args.steps * beads[k])
-        t2 = statistics.median(times[(k, 2)]) / (args.steps * beads[k])
-        m1, m2 = mem[(k, 1)], mem[(k, 2)]
-        out[k[0]] = {"beads": beads[k], "us1": t1 * 1e6, "us2": t2 * 1e6, "speedup": t1 / t2,
-                     "rss1": m1["rss_mb"], "rss2": m2["rss_mb"]}
-        print(f"| {k[0]} | {beads[k]} | {t1 * 1e6:.3f} | {t1 / peer:.2f} | {t2 * 1e6:.3f} | {t1 / t2:.2f} | "
-              f"{m1['rss_mb']:.0f} / {m2['rss_mb']:.0f} | {m1['lammps_mb']:.1f} / {m2['lammps_mb']:.1f} | "
-              f"{m1['rss_mb'] * 1024 / beads[k]:.2f} |")
+    print_table(out)
     if args.json:
         Path(args.json).write_text(json.dumps(out, indent=1))
-    big = max(args.fibers)
-    print(f"\n{big}-fiber 2-rank speed-up: {out[f'{big} fibers']['speedup']:.2f}; cost at {big} fibers "
-          f"{out[f'{big} fibers']['us1'] / (peer * 1e6):.2f} x the single fiber")
+    big = f"{max(args.fibers)} fibers"
+    print(f"\n{big} 2-rank speed-up: {out[big]['speedup']:.2f} (LAMMPS's parts alone: "
+          f"{out[big + ', LAMMPS' + chr(39) + 's parts only']['speedup']:.2f}); cost at {big} {out[big]['ratio']:.2f} x the single fiber")
 
 
 if __name__ == "__main__":

@@ -15,8 +15,9 @@ then averaged over the snapshots (the demo's time average).
 - ``scene``: the demo's input itself (drag paper, gravity, walls, its dump and thermo output);
 - ``scene - walls``: the scene without fix wall/mesh; walls us/bead-step = scene - this.
 
-The 10/100/1000-fiber runs on 1 and 2 ranks are not part of this script yet:
-their speed-up is printed as n/a.
+Then the boxes of 10, 100 and 1000 fibers with bead-bead contact of bench_many_fibers.py run on
+1 and 2 ranks (``--fiber-steps`` steps, ``--fiber-rounds`` rounds; LAMMPS's Loop time), with the
+1000 fibers without this project's fixes as the peer of the speed-up.
 
     PYTHONPATH=python python benchmarks/bench_scene.py [--quick] [--snapshots 10] [--steps 3000] [--rounds 5]
 
@@ -26,11 +27,15 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 from vortexfiber import run, scene
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import bench_many_fibers  # noqa: E402
 
 LAWS = ("paper", "stokes", "stokes/rft", "cotton", "sphere")
 VARIANTS = ("bare",) + tuple(f"drag {law}" for law in LAWS) + ("walls", "scene", "scene - walls")
@@ -97,13 +102,18 @@ def variant(inp: Path, files: scene.SceneFiles, snap: Path, name: str, dump: Pat
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="6 snapshots, 2000 steps, 3 rounds (under 3 minutes)")
+    ap.add_argument("--quick", action="store_true", help="6 snapshots, 2000 steps, 3 rounds; 1000 fibers only, "
+                    "50 steps, 1 round (under 3 minutes)")
     ap.add_argument("--snapshots", type=int, default=10)
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--fibers", type=int, nargs="+", default=[10, 100, 1000])
+    ap.add_argument("--fiber-steps", type=int, default=200)
+    ap.add_argument("--fiber-rounds", type=int, default=3)
     args = ap.parse_args()
     if args.quick:
         args.snapshots, args.steps, args.rounds = 6, 2000, 3
+        args.fibers, args.fiber_steps, args.fiber_rounds = [1000], 50, 1
     wall0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmpdir:
         tmp = Path(tmpdir)
@@ -133,6 +143,7 @@ def main() -> None:
                 cost[v].append(statistics.median(times[v]) * per)
                 ratio[v].append(statistics.median(a / b for a, b in zip(times[v], times["bare"])))
             wall_cost.append(statistics.median(a - b for a, b in zip(times["scene"], times["scene - walls"])) * per)
+        many, _ = bench_many_fibers.measure(args.fibers, args.fiber_steps, args.fiber_rounds, tmp)
     mean = lambda xs: sum(xs) / len(xs)
     print(f"nozzle scene, condition B: {nbeads} beads, {demo_steps} steps in the demo; {args.snapshots} snapshots "
           f"over it, {args.steps} steps x {args.rounds} rounds per variant and snapshot (CPU time of this process; "
@@ -152,9 +163,12 @@ def main() -> None:
           ", ".join(f"{law} {share[law] * mean(cost['bare']):.0f}" for law in LAWS))
     print(f"paper/stokes: {mean(ratio['drag paper']) / mean(ratio['drag stokes']):.2f} (bare + drag), "
           f"{share['paper'] / share['stokes']:.2f} (the drag fix alone)")
-    print("10/100/1000 fibers on 1 and 2 ranks: not measured by this script yet (n/a)")
+    print(f"\nboxes of fibers with bead-bead contact (bench_many_fibers.py), {args.fiber_steps} steps x "
+          f"{args.fiber_rounds} rounds, LAMMPS's Loop time:\n")
+    bench_many_fibers.print_table(many)
+    big = f"{max(args.fibers)} fibers"
     print(f"scene/bare ratio: {mean(ratio['scene']):.2f}; walls us/bead-step: {walls / 1000:.2f}; "
-          f"1000-fiber 2-rank speed-up: n/a")
+          f"{max(args.fibers)}-fiber 2-rank speed-up: {many[big]['speedup']:.2f}")
 
 
 if __name__ == "__main__":

@@ -161,7 +161,7 @@ def main(argv: list[str] | None = None) -> int:
                              "to make one"))
     p_cfd = sub.add_parser("cfd", help="compute a nozzle's steady flow with OpenFOAM and export its field grid")
     p_cfd.add_argument("--condition", type=_condition, default="B", help="nozzle condition A-G (seed Table 3)")
-    p_cfd.add_argument("--mesh", default="medium", choices=["coarse", "medium", "fine"])
+    p_cfd.add_argument("--mesh", default="medium", choices=["coarse", "medium", "fine", "extrafine"])
     p_cfd.add_argument("--np", type=_whole_number_at_least_1, default=2, help="MPI ranks")
     p_cfd.add_argument("--out", default=None, help="output folder (default cfd-<condition>)")
     p_cfd.add_argument("--jet-speed", type=_positive_float, default=None,

@@ -27,12 +27,13 @@ OPEN = ("inlet", "vortex_outlet", "yarn_outlet")
 WALLS = ("housing", "spindle")
 
 # background cell size (mm) per mesh level; the refinement levels on top are the same for all
-# three, so the cell size halves at each of them everywhere (a consistent mesh family, seed Fig. 10)
-MESH_LEVELS = {"coarse": 0.6, "medium": 0.4, "fine": 0.3}
+# of them, so the cell size halves at each of them everywhere (a consistent mesh family, seed
+# Fig. 10); "extrafine" exists to check the fine mesh (docs/cfd.md, mesh study)
+MESH_LEVELS = {"coarse": 0.6, "medium": 0.4, "fine": 0.3, "extrafine": 0.25}
 # iterations (SIMPLE from rest) and the averaging window at the end of them: on the medium and fine
 # meshes the swirl oscillates with a period of 200-300 iterations, so the mean spans about two
-AVERAGE_LAST = {"coarse": 200, "medium": 500, "fine": 500}
-ITERATIONS = {"coarse": 500, "medium": 1500, "fine": 1200}
+AVERAGE_LAST = {"coarse": 200, "medium": 500, "fine": 500, "extrafine": 400}
+ITERATIONS = {"coarse": 500, "medium": 1500, "fine": 1200, "extrafine": 800}
 
 # jet inflow speed (m/s, normal to the jet entry disks) giving the seed's characteristic 90 m/s
 # within 1 mm above the spindle inlet face for condition B, on the exported mean field of the

@@ -227,6 +227,23 @@ def _source_case(case: pathlib.Path, initial_from: str | pathlib.Path) -> pathli
     return src
 
 
+def _mapping_source(case: pathlib.Path, src: pathlib.Path) -> pathlib.Path:
+    """A view of ``src`` (links) whose latest time holds only the solved fields of ``0.orig``:
+    mapFields 1912 maps every field it finds and crashes on function-object fields such as
+    mag(U)."""
+    latest = max((d for d in src.iterdir() if d.is_dir() and re.match(r"^\d+$", d.name)), key=lambda d: int(d.name))
+    view = case / "mapsource"
+    if view.exists():
+        shutil.rmtree(view)
+    (view / latest.name).mkdir(parents=True)
+    for part in ("constant", "system"):
+        (view / part).symlink_to(src / part)
+    for f in (case / "0.orig").iterdir():
+        if (latest / f.name).exists():
+            (view / latest.name / f.name).symlink_to(latest / f.name)
+    return view
+
+
 def _prepare_fields(case: pathlib.Path, nprocs: int, initial_from: str | pathlib.Path | None = None) -> None:
     """Time 0 from 0.orig; with ``initial_from``, U, p, k, epsilon and nut mapped from the latest
     solution of another mesh of the same nozzle (``mapFields -consistent``), e.g. a fine mesh from
@@ -237,8 +254,14 @@ def _prepare_fields(case: pathlib.Path, nprocs: int, initial_from: str | pathlib
     for d in case.glob("processor*"):
         shutil.rmtree(d)
     if initial_from is not None:
-        src = _source_case(case, initial_from)
-        foam.run(case, "mapFields", [str(src), "-consistent", "-sourceTime", "latestTime"])
+        src = _mapping_source(case, _source_case(case, initial_from))
+        try:
+            foam.run(case, "mapFields", [str(src), "-consistent", "-sourceTime", "latestTime"])
+        except CFDError:    # mapFields 1912 can crash (seen: 662k onto 1.1M cells); the AMI mapper works
+            shutil.rmtree(case / "0")
+            shutil.copytree(case / "0.orig", case / "0")
+            foam.run(case, "mapFieldsPar", [str(src), "-consistent", "-sourceTime", "latestTime"])
+        shutil.rmtree(src)
         keep = {f.name for f in (case / "0.orig").iterdir()}
         for f in (case / "0").iterdir():      # mapped averages and function-object fields: start afresh
             if f.name not in keep:
