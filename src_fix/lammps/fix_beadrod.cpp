@@ -22,6 +22,7 @@
 #include "utils.h"
 
 #include "beadrod.h"
+#include "fiber_terms.h"
 #include "orientation.h"
 #include "rest_state.h"
 #include "stability.h"
@@ -979,13 +980,6 @@ int FixBeadRod::partner(int i, int which)
   return domain->closest_image(i, j);
 }
 
-// mean rest length of the rods at a bead
-double FixBeadRod::mean_rod(const double *row)
-{
-  const int n = (row[PREV] != 0.0) + (row[NEXT] != 0.0);
-  return (row[LPREV] + row[LNEXT]) / n;
-}
-
 /* ----------------------------------------------------------------------
    For fluid-load fixes (extract "bead_axis", "bead_length"; docs/fix_beadrod.md): the unit
    tangent of each owned bead, the chord of its neighbours (its rod at a fiber end), the same
@@ -1131,7 +1125,7 @@ void FixBeadRod::evaluate()
     return vf::RodState{x[k], v[k], omega[k], quat[k], frame[k], frame[k] + 3};
   };
   const int *mask = atom->mask;
-  const double E = youngs, G = shear;
+  const vf::FiberMaterial mat{youngs, shear, tau, scale_axial, scale_bending, scale_torsion};
   energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
@@ -1140,31 +1134,15 @@ void FixBeadRod::evaluate()
     const int j = partner(i, NEXT);
     const int h = partner(i, PREV);
     const vf::RodState si = state(i);
-    double *fi = &fbuf[i][NFB * SELF];
-    double *fj = j >= 0 ? &fbuf[j][NFB * FROM_PREV] : nullptr;
-    double *fh = h >= 0 ? &fbuf[h][NFB * FROM_NEXT] : nullptr;
-    if (j >= 0) {
-      const vf::RodState sj = state(j);
-      const double ka = scale_axial * vf::axial_stiffness(E, row[DNEXT], row[LNEXT]);
-      energy[0] += vf::rod_axial(si, sj, row[LNEXT], ka, tau, fi, fj);
-      if (guard) check_strain(i, j);
-      const double kt = scale_torsion * vf::torsion_stiffness(G, row[DNEXT], row[LNEXT]);
-      energy[2] += vf::rod_torsion(si, sj, row[PHI0], kt, tau, fi, fj, fi + 3, fj + 3);
-    }
-    if (h >= 0 && j >= 0) {
-      const vf::RodState sh = state(h), sj = state(j);
-      const double D = 2.0 * atom->radius[i];
-      const double kb = scale_bending * vf::bending_stiffness(E, D, row[LPREV], row[LNEXT]);
-      energy[1] += vf::bend_triplet(sh, si, sj, row[LPREV], row[LNEXT], &row[D0X], kb, tau, fh,
-                                    fi, fj, fi + 3);
-    }
-    {
-      const int p = h >= 0 ? h : i, q = j >= 0 ? j : i;
-      const vf::RodState sp = state(p), sq = state(q);
-      const double kal =
-          scale_torsion * vf::alignment_stiffness(E, 2.0 * atom->radius[i], mean_rod(row));
-      energy[3] += vf::bead_alignment(si, sp, sq, kal, h >= 0 ? fh : fi, j >= 0 ? fj : fi, fi + 3);
-    }
+    vf::RodState sh{}, sj{};
+    if (h >= 0) sh = state(h);
+    if (j >= 0) sj = state(j);
+    const vf::BeadRest rest{row[LPREV], row[LNEXT], row[DNEXT], row[PHI0], &row[D0X]};
+    vf::bead_terms(mat, rest, 2.0 * atom->radius[i], si, h >= 0 ? &sh : nullptr,
+                   j >= 0 ? &sj : nullptr, &fbuf[i][NFB * SELF],
+                   h >= 0 ? &fbuf[h][NFB * FROM_NEXT] : nullptr,
+                   j >= 0 ? &fbuf[j][NFB * FROM_PREV] : nullptr, energy);
+    if (guard && j >= 0) check_strain(i, j);
   }
 
   vf_lammps::reverse_comm(comm, this);

@@ -134,7 +134,6 @@ class FixBeadRod : public Fix {
              const double e0[4]);
   std::string mode_name(const Mode &m) const;
   int partner(int i, int which);
-  static double mean_rod(const double *row);
   bool on_fiber(int i) const { return bead[i][PREV] != 0.0 || bead[i][NEXT] != 0.0; }
 };
 
