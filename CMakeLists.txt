@@ -15,6 +15,9 @@ option(VF_SANITIZE "build the core and its tests with -fsanitize=address,undefin
 # VF_DEBIAN_LAMMPS: the launcher vortexfiber-lmp against Debian's liblammps-dev (20220106), built
 # when that package (and libfmt-dev) is found; never in `pip install .` (docs/engines.md)
 option(VF_DEBIAN_LAMMPS "build vortexfiber-lmp where Debian's liblammps-dev is found" ON)
+# VF_LIGGGHTS: the launcher vortexfiber-liggghts against Debian's libliggghts-dev (3.8.0), built
+# when that package is found; never in `pip install .` (docs/engines.md)
+option(VF_LIGGGHTS "build vortexfiber-liggghts where Debian's libliggghts-dev is found" ON)
 if(NOT CMAKE_BUILD_TYPE)
   if(VF_SANITIZE)
     set(CMAKE_BUILD_TYPE Debug)
@@ -108,6 +111,38 @@ if(VF_DEBIAN_LAMMPS AND NOT DEFINED SKBUILD_PROJECT_NAME)
   else()
     message(STATUS "vortexfiber: Debian's liblammps-dev and libfmt-dev not both found: no "
       "vortexfiber-lmp (apt-get install liblammps-dev libfmt-dev)")
+  endif()
+endif()
+
+# vortexfiber-liggghts: an executable linking Debian's libliggghts (LIGGGHTS-PUBLIC 3.8.0, the
+# LAMMPS API of 2013) with the adapters of src_fix/liggghts, built with Debian's OpenMPI
+if(VF_LIGGGHTS AND NOT DEFINED SKBUILD_PROJECT_NAME)
+  find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+  find_library(LIGGGHTS_LIBRARY liggghts)
+  find_program(VF_OPENMPI_CXX mpicxx.openmpi)
+  if(LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY AND VF_OPENMPI_CXX)
+    message(STATUS "vortexfiber: Debian LIGGGHTS found (${LIGGGHTS_LIBRARY}): building "
+      "vortexfiber-liggghts")
+    execute_process(COMMAND ${VF_OPENMPI_CXX} --showme:incdirs OUTPUT_VARIABLE _vf_ompi_inc
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${VF_OPENMPI_CXX} --showme:libdirs OUTPUT_VARIABLE _vf_ompi_libdir
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    separate_arguments(_vf_ompi_inc)
+    find_library(VF_OPENMPI_LIBRARY mpi PATHS ${_vf_ompi_libdir} NO_DEFAULT_PATH)
+    file(GLOB VF_LIGGGHTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/liggghts/*.cpp)
+    add_executable(vortexfiber-liggghts ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/main_liggghts.cpp
+      ${VF_LIGGGHTS_SOURCES})
+    # Debian's OpenMPI headers before any other MPI (the mpi.h of a Python environment)
+    target_include_directories(vortexfiber-liggghts BEFORE PRIVATE ${_vf_ompi_inc})
+    target_include_directories(vortexfiber-liggghts PRIVATE
+      ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/liggghts ${LIGGGHTS_INCLUDE_DIR})
+    target_compile_definitions(vortexfiber-liggghts PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+    target_link_libraries(vortexfiber-liggghts PRIVATE vortexfiber_core ${LIGGGHTS_LIBRARY}
+      ${VF_OPENMPI_LIBRARY})
+    install(TARGETS vortexfiber-liggghts RUNTIME DESTINATION bin)
+  else()
+    message(STATUS "vortexfiber: Debian's libliggghts-dev (and OpenMPI) not found: no "
+      "vortexfiber-liggghts (apt-get install liggghts libliggghts-dev)")
   endif()
 endif()
 

@@ -91,9 +91,9 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("script")
     p_run.add_argument("-np", type=_whole_number_at_least_1, default=1, help="MPI ranks (>= 1)")
     p_run.add_argument("-var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
-    p_run.add_argument("--engine", choices=("pypi", "debian"), default="pypi",
+    p_run.add_argument("--engine", choices=("pypi", "debian", "liggghts"), default="pypi",
                        help="pypi: the lmp of this environment with the plug-in; debian: vortexfiber-lmp on Debian's "
-                            "LAMMPS (docs/engines.md)")
+                            "LAMMPS; liggghts: vortexfiber-liggghts on Debian's LIGGGHTS (docs/engines.md)")
     p_demo = sub.add_parser("demo", help="run the demo and write its results and plots")
     p_demo.add_argument("--out", default="vortexfiber-demo", help="output folder (new or empty)")
     p_demo.add_argument("--force", action="store_true",

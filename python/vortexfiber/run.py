@@ -37,7 +37,7 @@ def _venv_tool(name: str) -> str:
     return found
 
 
-ENGINES = ("pypi", "debian")   # run_script's engines (docs/engines.md)
+ENGINES = ("pypi", "debian", "liggghts")   # run_script's engines (docs/engines.md)
 DEBIAN_MPIRUN = "/usr/bin/mpirun.openmpi"   # the MPI Debian's liblammps is built with
 
 
@@ -64,12 +64,35 @@ def debian_launcher() -> pathlib.Path:
     return pathlib.Path(found)
 
 
+def liggghts_launcher() -> pathlib.Path:
+    """``vortexfiber-liggghts``, the launcher for Debian's LIGGGHTS 3.8.0 (docs/engines.md): the
+    ``VORTEXFIBER_LIGGGHTS`` environment variable, else next to the plug-in (a CMake build folder),
+    else on PATH."""
+
+    from ._lammps_hook import plugin_dir
+
+    env = os.environ.get("VORTEXFIBER_LIGGGHTS")
+    if env:
+        if not pathlib.Path(env).is_file():
+            raise FileNotFoundError(f"VORTEXFIBER_LIGGGHTS={env}: no such file")
+        return pathlib.Path(env)
+    cand = pathlib.Path(plugin_dir()) / "vortexfiber-liggghts"
+    if cand.is_file():
+        return cand
+    found = shutil.which("vortexfiber-liggghts")
+    if not found:
+        raise FileNotFoundError("vortexfiber-liggghts not found (VORTEXFIBER_LIGGGHTS, the plug-in folder, "
+                                "PATH): build it with CMake where Debian's libliggghts-dev is installed "
+                                "(docs/engines.md)")
+    return pathlib.Path(found)
+
+
 def _command(engine: str, nprocs: int) -> list[str]:
     if engine == "pypi":
         cmd = [_venv_tool("lmp")]
         return [_venv_tool("mpirun"), "-np", str(nprocs)] + cmd if nprocs > 1 else cmd
-    if engine == "debian":
-        cmd = [str(debian_launcher())]
+    if engine in ("debian", "liggghts"):
+        cmd = [str(debian_launcher() if engine == "debian" else liggghts_launcher())]
         if nprocs == 1:
             return cmd
 
@@ -85,7 +108,8 @@ def run_script(script: str | pathlib.Path, variables: Mapping[str, object] | Non
     """Run ``lmp -in script`` (under ``mpirun -np nprocs`` if nprocs > 1) with ``-var`` pairs.
     With ``progress`` (a :class:`vortexfiber.progress.RunProgress`), LAMMPS writes its output
     unbuffered and each line goes to it as it comes; the result is the same. ``engine="debian"``
-    runs ``vortexfiber-lmp`` (Debian's LAMMPS, under Debian's ``mpirun.openmpi``) instead."""
+    runs ``vortexfiber-lmp`` (Debian's LAMMPS, under Debian's ``mpirun.openmpi``) instead,
+    ``engine="liggghts"`` ``vortexfiber-liggghts`` (Debian's LIGGGHTS 3.8.0, the same MPI)."""
     if isinstance(nprocs, bool) or not isinstance(nprocs, numbers.Integral) or nprocs < 1:
         raise ValueError(f"nprocs (MPI ranks) must be a whole number >= 1, got {nprocs!r}")
     if not pathlib.Path(script).is_file():

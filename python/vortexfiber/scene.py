@@ -213,6 +213,9 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
     info = files.scene_info()
     if engine not in vf_run.ENGINES:
         raise ValueError(f"engine must be one of {', '.join(vf_run.ENGINES)}, got {engine!r}")
+    if engine == "liggghts":
+        raise ValueError("scenes are written for LAMMPS and do not run on LIGGGHTS: LIGGGHTS runs its own "
+                         "input scripts (input_scripts/liggghts/, docs/engines.md)")
     if engine == "debian" and info["variables"].get("vf_beads", "bpm") != "hybrid":
         raise ValueError(f"{files.input}: the scene's beads are atom_style bpm/sphere, which Debian's LAMMPS does not "
                          f"have: write the scene with atom_style='hybrid bond sphere' (scene --atom-style hybrid)")

@@ -17,6 +17,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include "bead_fluid.h"
 #include "vec3.h"
 
 #include <algorithm>
@@ -27,16 +28,12 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-namespace {
-enum { OUT_ERROR, OUT_STILL, OUT_FREE };
-}    // namespace
-
 /* ---------------------------------------------------------------------- */
 
 FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), law(&vf::drag_laws().get("paper")),
     torque_law(&vf::torque_laws().get("no")), law_set(0),
-    rho_user(-1.0), mu_user(-1.0), length_user(-1.0), outside(OUT_ERROR), lone_logged(0),
+    rho_user(-1.0), mu_user(-1.0), length_user(-1.0), outside(vf::Outside::ERROR), lone_logged(0),
     total_reduced(0), warned_hi(0), warned_lo(0), state(nullptr), ncol(NCOL), drw_on(0),
     eddy(nullptr), warned_drw(0)
 {
@@ -66,9 +63,9 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
       length_user = utils::numeric(FLERR, val.c_str(), false, lmp);
       if (length_user <= 0.0) error->all(FLERR, "Fix cfd/drag length must be > 0, got {}", val);
     } else if (key == "outside") {
-      if (val == "error") outside = OUT_ERROR;
-      else if (val == "still") outside = OUT_STILL;
-      else if (val == "free") outside = OUT_FREE;
+      if (val == "error") outside = vf::Outside::ERROR;
+      else if (val == "still") outside = vf::Outside::STILL;
+      else if (val == "free") outside = vf::Outside::FREE;
       else error->all(FLERR, "Fix cfd/drag outside must be error, still or free, got {}", val);
     } else if (key == "fiber") {
       fiber_id = val;
@@ -351,26 +348,17 @@ void FixCfdDrag::fluid_loads(bool advance)
     if (!(mask[i] & groupbit)) continue;
 
     vf::FieldSample s;
-    const bool inside = grid.sample(x[i], s);
-    const bool fluid = inside && s.mask >= 0.5;
-    if (!fluid) {
-      if (outside == OUT_ERROR)
-        error->one(FLERR, "Fix cfd/drag bead {} at ({}, {}, {}) is {} of field {} at step {}: "
-                          "enlarge the field or use keyword outside still/free", atom->tag[i],
-                   x[i][0], x[i][1], x[i][2], inside ? "in a masked (solid) cell" : "outside the domain",
-                   grid.path, update->ntimestep);
-      if (outside == OUT_FREE) {
-        if (drw_on) for (int k = 0; k < NEDDY; k++) eddy[i][k] = k == EIDX ? eddy[i][k] : 0.0;
-        continue;
-      }
-      // still gas: u = 0, Omega = 0; density and viscosity at the nearest point of the grid box
-      double lo[3], hi[3], xc[3];
-      grid.bounds(lo, hi);
-      for (int d = 0; d < 3; d++) xc[d] = std::min(hi[d], std::max(lo[d], x[i][d]));
-      vf::FieldSample c;
-      grid.sample(xc, c);
-      s = c;
-      for (int d = 0; d < 3; d++) s.u[d] = s.omega[d] = 0.0;
+    bool inside = false;
+    const vf::GasAt gas = vf::gas_at(grid, x[i], outside, s, inside);
+    const bool fluid = gas == vf::GasAt::FLUID;
+    if (gas == vf::GasAt::ERROR)
+      error->one(FLERR, "Fix cfd/drag bead {} at ({}, {}, {}) is {} of field {} at step {}: "
+                        "enlarge the field or use keyword outside still/free", atom->tag[i],
+                 x[i][0], x[i][1], x[i][2], inside ? "in a masked (solid) cell" : "outside the domain",
+                 grid.path, update->ntimestep);
+    if (gas == vf::GasAt::FREE) {
+      if (drw_on) for (int k = 0; k < NEDDY; k++) eddy[i][k] = k == EIDX ? eddy[i][k] : 0.0;
+      continue;
     }
     const double rho = rho_user > 0.0 ? rho_user : s.rho;
     const double mu = mu_user > 0.0 ? mu_user : s.mu;
@@ -401,15 +389,15 @@ void FixCfdDrag::fluid_loads(bool advance)
       }
     }
 
-    double vrel[3], F[3];
+    double vrel[3], W[3];
     vf::sub3(s.u, v[i], vrel);    // seed eq. 25: V_rel = V_i - V_p,i
     if (drw_on) vf::add3(vrel, up, vrel);    // with the eddy's fluctuation
-    double Re, stiff = 0.0;
+    vf::sub3(s.omega, omega[i], W);    // seed eq. 30: W = omega_i - omega_p,i
     const vf::DragLaw *used = sphere;
     const Fiber *fb = law->fiber ? fiber_of(i) : nullptr;
+    vf::BeadFluidLoad load;
     if (fb && fb->length[i] > 0.0) {    // a bead with no rod is a sphere
       used = law;
-      const double *t = fb->axis[i], l = fb->length[i];
       double Lf = length_user;
       if (Lf <= 0.0) {
         const tagint m = atom->molecule[i];
@@ -424,17 +412,18 @@ void FixCfdDrag::fluid_loads(bool advance)
         error->one(FLERR, "Fix cfd/drag drag {} needs a fiber length L_f > 2 D: bead {} has "
                           "L_f = {} m, D = {} m (check keyword length)", law->name,
                    atom->tag[i], Lf, D);
-      Re = law->force(rho, mu, D, l, Lf, vrel, t, F, &stiff);
+      vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W, fb->axis[i],
+                          fb->length[i], Lf, load);
     } else {
-      Re = vf::sphere_drag(rho, mu, D, vrel, F, &stiff);
+      vf::bead_fluid_load(nullptr, *torque_law, rho, mu, rmass[i], radius[i], vrel, W, nullptr,
+                          0.0, 0.0, load);
     }
+    const double Re = load.Re, *F = load.F;
 
     // explicit drag: with velocity Verlet the half-step velocity relaxes as
     // v <- v + (dt/tau) (u - v): it overshoots the gas velocity for dt > tau and grows without
     // bound for dt > 2 tau. Refuse dt > tau (docs/fix_cfd_drag.md, "Time step").
-    const double tau_t = stiff > 0.0 ? rmass[i] / stiff : INFINITY;
-    const double krot = torque_law->stiffness(mu, D, Re);
-    const double tau_r = krot > 0.0 ? 0.4 * rmass[i] * radius[i] * radius[i] / krot : INFINITY;
+    const double tau_t = load.tau_t, tau_r = load.tau_r;
     const double tau = std::min(tau_t, tau_r);
     if (dt > tau)
       error->one(FLERR, "Fix cfd/drag: time step {:.6g} s exceeds the {} drag relaxation time "
@@ -474,11 +463,8 @@ void FixCfdDrag::fluid_loads(bool advance)
     for (int d = 0; d < 3; d++) total[d] += F[d];
 
     if (torque_law->acts) {
-      double W[3], M[3];
-      vf::sub3(s.omega, omega[i], W);    // seed eq. 30: W = omega_i - omega_p,i
-      vf::rotational_torque(*torque_law, mu, D, Re, W, M);
-      vf::add3(torque[i], M, torque[i]);
-      for (int d = 0; d < 3; d++) total[3 + d] += M[d];
+      vf::add3(torque[i], load.M, torque[i]);
+      for (int d = 0; d < 3; d++) total[3 + d] += load.M[d];
     }
     total[6] = std::max(total[6], Re);
     row[UX] = s.u[0]; row[UY] = s.u[1]; row[UZ] = s.u[2];

@@ -9,6 +9,7 @@
 
 #include "fix.h"
 
+#include "bead_fluid.h"
 #include "dispersion.h"
 #include "field_grid.h"
 #include "fluid_drag.h"
@@ -51,7 +52,7 @@ class FixCfdDrag : public Fix {
   int law_set;
   double rho_user, mu_user;       // < 0: from the field
   double length_user;             // fiber length for the slender-body log; < 0: per fiber
-  int outside;                    // OUT_ERROR, OUT_STILL, OUT_FREE
+  vf::Outside outside;            // beads outside the fluid
   std::string fiber_id;           // "" = auto, "none" = sphere drag only
   // the fixes that provide the fibers through Fix::extract ("bead_axis", "bead_length")
   struct Fiber {

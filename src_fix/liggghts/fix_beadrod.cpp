@@ -1,0 +1,865 @@
+/* ----------------------------------------------------------------------
+   vortexfiber: fix beadrod on LIGGGHTS 3.8.0 (docs/fix_beadrod.md, docs/engines.md)
+
+   As on LAMMPS: every rod, bending triplet and bead alignment is computed once, by the owner
+   of its first (rod) or central bead (vf::bead_terms); contributions to ghost beads come back
+   to their owners by a reverse communication, one slot per computing bead, so the sums have
+   the same order on any number of ranks. The rest state is gathered on every rank (LIGGGHTS
+   has no rendezvous communication).
+------------------------------------------------------------------------- */
+
+#include "fix_beadrod.h"
+
+#include "liggghts_glue.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "beadrod.h"
+#include "fiber_terms.h"
+#include "orientation.h"
+#include "rest_state.h"
+#include "stability.h"
+#include "vec3.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <mpi.h>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using vf_liggghts::num;
+
+namespace {
+enum { DT_ERROR, DT_WARN, DT_AUTO };
+enum { FROM_PREV, SELF, FROM_NEXT, NSLOT };
+constexpr int NFB = 6;      // fx fy fz tx ty tz
+constexpr int NFWD = 16;    // v(3) omega(3) quat(4) e3(3) eta(3)
+enum { CALLBACK_GROW = 0, CALLBACK_RESTART = 1 };    // Atom::add_callback of LAMMPS 2013
+
+// the concatenation of every rank's values in rank order; offset: where this rank's start
+template <class T> std::vector<T> allgather(MPI_Comm world, const std::vector<T> &in, int *offset)
+{
+  int me, np;
+  MPI_Comm_rank(world, &me);
+  MPI_Comm_size(world, &np);
+  MPI_Datatype item;
+  MPI_Type_contiguous((int) sizeof(T), MPI_BYTE, &item);
+  MPI_Type_commit(&item);
+  int n = (int) in.size();
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < np; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<T> out(displs.back() + counts.back());
+  MPI_Allgatherv(in.data(), n, item, out.data(), counts.data(), displs.data(), item, world);
+  MPI_Type_free(&item);
+  if (offset) *offset = displs[me];
+  return out;
+}
+
+void store_row(const vf::RestRow &r, double *row)
+{
+  using F = FixBeadRod;
+  row[F::PREV] = (double) r.prev;
+  row[F::NEXT] = (double) r.next;
+  row[F::LPREV] = r.lprev;
+  row[F::LNEXT] = r.lnext;
+  row[F::DPREV] = r.dprev;
+  row[F::DNEXT] = r.dnext;
+  for (int k = 0; k < 3; k++) {
+    row[F::D0X + k] = r.d0[k];
+    row[F::E3X + k] = r.e3[k];
+    row[F::ETAX + k] = r.eta[k];
+  }
+  row[F::PHI0] = r.phi0;
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), axis(NULL), carried(NULL), bead(NULL), orient(NULL), fbuf(NULL),
+    frame(NULL), nmax_buf(0), keep_rows(0)
+{
+  auto fail = [&](const std::string &m) { vf_liggghts::all(lmp, FLERR, m); };
+  if (narg < 4) fail("Illegal fix beadrod command: missing argument(s)");
+  youngs = vf_liggghts::numeric(lmp, FLERR, arg[3]);
+  if (youngs <= 0.0) fail(std::string("Fix beadrod Young's modulus must be > 0, got ") + arg[3]);
+
+  double nu = 0.0;
+  int have_nu = 0;
+  shear = -1.0;
+  tau = 0.0;
+  scale_user[0] = scale_user[1] = scale_user[2] = 1.0;
+  scale_axial = scale_bending = scale_torsion = 1.0;
+  rest_straight = 0;
+  checked = 0;
+  dtcheck = DT_ERROR;
+  strain_max = 0.05;
+  speed_max = 0.0;
+  guard = 0;
+  axis_wanted = 0;
+
+  for (int iarg = 4; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) fail("Illegal fix beadrod " + key + " command: missing argument(s)");
+    const std::string val = arg[iarg + 1];
+    if (key == "nu") {
+      nu = vf_liggghts::numeric(lmp, FLERR, val.c_str());
+      if (nu <= -1.0 || nu > 0.5) fail("Fix beadrod Poisson's ratio nu must be in (-1, 0.5], got " + val);
+      have_nu = 1;
+    } else if (key == "G") {
+      shear = vf_liggghts::numeric(lmp, FLERR, val.c_str());
+      if (shear <= 0.0) fail("Fix beadrod shear modulus G must be > 0, got " + val);
+    } else if (key == "rest") {
+      if (val == "geometry") rest_straight = 0;
+      else if (val == "straight") rest_straight = 1;
+      else fail("Fix beadrod rest must be geometry or straight, got " + val);
+    } else if (key == "damping") {
+      tau = vf_liggghts::numeric(lmp, FLERR, val.c_str());
+      if (tau < 0.0) fail("Fix beadrod damping time must be >= 0, got " + val);
+    } else if (key == "dtcheck") {
+      if (val == "error") dtcheck = DT_ERROR;
+      else if (val == "warn") dtcheck = DT_WARN;
+      else if (val == "auto") dtcheck = DT_AUTO;
+      else fail("Fix beadrod dtcheck must be error, warn or auto, got " + val);
+    } else if (key == "strain/max" || key == "speed/max") {
+      double b = 0.0;
+      if (val != "none") {
+        b = vf_liggghts::numeric(lmp, FLERR, val.c_str());
+        if (!(b > 0.0)) fail("Fix beadrod " + key + " must be > 0 or none, got " + val);
+      }
+      if (key == "strain/max") strain_max = b;
+      else speed_max = b;
+    } else if (key == "scale/axial" || key == "scale/bending" || key == "scale/torsion") {
+      const double f = vf_liggghts::numeric(lmp, FLERR, val.c_str());
+      if (f <= 0.0 || f > 1.0) fail("Fix beadrod " + key + " factor must be in (0, 1], got " + val);
+      scale_user[key == "scale/axial" ? 0 : key == "scale/bending" ? 1 : 2] = f;
+    } else {
+      fail("Unknown fix beadrod keyword " + key);
+    }
+  }
+  if (have_nu && shear > 0.0) fail("Fix beadrod takes nu or G, not both");
+  if (!have_nu && shear <= 0.0) fail("Fix beadrod needs the shear modulus: keyword G or nu");
+  if (have_nu) shear = youngs / (2.0 * (1.0 + nu));
+
+  if (!atom->molecular)
+    fail("Fix beadrod needs bonds: on LIGGGHTS use atom_style hybrid molecular sphere");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    fail("Fix beadrod needs per-atom radius, rmass, omega and torque: on LIGGGHTS use atom_style "
+         "hybrid molecular sphere");
+  if (atom->map_style == 0) fail("Fix beadrod needs an atom map: atom_modify map array");
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 7;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = -1;
+  extlist = new int[size_vector];
+  for (int k = 0; k < size_vector; k++) extlist[k] = k < 4 ? 1 : 0;
+  thermo_energy = 0;
+  restart_peratom = 1;
+  create_attribute = 1;
+  comm_forward = NFWD;
+  comm_reverse = NSLOT * NFB;
+  nfibers = 0;
+  natoms_known = nbonds_known = 0;
+  rodmax = rodmin = 0.0;
+  energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
+  energy_reduced = 0;
+  strain_local = strain_all = 0.0;
+  dt_stable[0] = dt_stable[1] = 0.0;
+
+  grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) set_orient_identity(i);
+  atom->add_callback(CALLBACK_GROW);
+  atom->add_callback(CALLBACK_RESTART);
+
+  capture_rest_state();
+}
+
+FixBeadRod::~FixBeadRod()
+{
+  if (modify->find_fix(id) >= 0) {
+    atom->delete_callback(id, CALLBACK_GROW);
+    atom->delete_callback(id, CALLBACK_RESTART);
+  }
+  memory->destroy(bead);
+  memory->destroy(orient);
+  memory->destroy(axis);
+  memory->destroy(carried);
+  memory->destroy(fbuf);
+  memory->destroy(frame);
+  delete[] extlist;
+  extlist = NULL;
+}
+
+int FixBeadRod::setmask()
+{
+  return PRE_FORCE | POST_FORCE | POST_INTEGRATE | THERMO_ENERGY;
+}
+
+void FixBeadRod::set_orient_identity(int i)
+{
+  orient[i][0] = 1.0;
+  orient[i][1] = orient[i][2] = orient[i][3] = 0.0;
+}
+
+// the carried orientations turn with the half-step angular velocity, after the integrator's
+// kick and drift (as on Debian's LAMMPS: docs/engines.md)
+void FixBeadRod::post_integrate()
+{
+  double **omega = atom->omega;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) vf::richardson_turn(orient[i], omega[i], dt);
+}
+
+/* ----------------------------------------------------------------------
+   Rest state (core rest_state.h): every rank gathers the group's beads and bonds, orders the
+   fibers and keeps the rows of its own beads. The same rows as the LAMMPS fix, bit for bit.
+------------------------------------------------------------------------- */
+
+void FixBeadRod::capture_rest_state()
+{
+  const int *tag = atom->tag;
+  std::vector<int> local;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
+    if (atom->mask[i] & groupbit) local.push_back(i);
+  }
+  bigint n = (bigint) local.size(), nall = 0;
+  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall == 0)
+    vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod group ") + group->names[igroup] +
+                                     " has no atoms");
+  std::vector<vf::RestBead> mine;
+  std::vector<int64_t> bonds;
+  for (int i : local) {
+    vf::RestBead b{};
+    b.tag = tag[i];
+    domain->unmap(atom->x[i], atom->image[i], b.x);
+    for (int k = 0; k < 4; k++) b.quat[k] = orient[i][k];
+    b.radius = atom->radius[i];
+    mine.push_back(b);
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
+      bonds.push_back(tag[i]);
+      bonds.push_back(atom->bond_atom[i][m]);
+    }
+  }
+  int offset = 0;
+  const std::vector<vf::RestBead> all = allgather(world, mine, &offset);
+  const std::vector<int64_t> allbonds = allgather(world, bonds, nullptr);
+  Domain *dom = domain;
+  const vf::MinimumImage min_image = [dom](double d[3]) { dom->minimum_image(d); };
+  const vf::FiberChains chains = vf::order_fibers(all, allbonds, min_image);
+  if (chains.failure.code != vf::RestError::NONE)    // the same on every rank
+    vf_liggghts::all(lmp, FLERR, "Fix beadrod " + vf::rest_error_text(chains.failure,
+                                                                      group->names[igroup]));
+  for (size_t b = 0; b < local.size(); b++)
+    store_row(vf::rest_row(all, chains, offset + (int) b, rest_straight, min_image),
+              bead[local[b]]);
+  nfibers = chains.nchains;
+  rodmax = chains.rodmax;
+  rodmin = chains.rodmin;
+  natoms_known = atom->natoms;
+  nbonds_known = atom->nbonds;
+  vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": rest state gathered on every rank (" +
+                            num(comm->nprocs) + " ranks): " + num(nfibers) + " fibers, " +
+                            num((long long) nall) + " beads, rest state " +
+                            (rest_straight ? "straight" : "geometry") + ", E = " + num(youngs) +
+                            " G = " + num(shear) + "\n");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBeadRod::init()
+{
+  double lmax = 0.0, lmin = HUGE_VAL;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && bead[i][NEXT] != 0.0) {
+      lmax = std::max(lmax, bead[i][LNEXT]);
+      lmin = std::min(lmin, bead[i][LNEXT]);
+    }
+  MPI_Allreduce(&lmax, &rodmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&lmin, &rodmin, 1, MPI_DOUBLE, MPI_MIN, world);
+
+  // the orientations turn with the omega of the integrator's half step: before any other fix
+  // changes omega after the integration
+  for (int k = 0; k < modify->nfix && modify->fix[k] != this; k++)
+    if ((modify->fmask[k] & POST_INTEGRATE) && strcmp(modify->fix[k]->style, "beadrod") != 0)
+      vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + " carries the bead "
+                       "orientations and must turn them before fix " + modify->fix[k]->id + " (" +
+                       modify->fix[k]->style + ") acts after the integration: define fix beadrod "
+                       "first");
+  for (int k = 0; k < modify->nfix; k++) {
+    Fix *f = modify->fix[k];
+    if (f == this || strcmp(f->style, "beadrod") != 0) continue;
+    bigint mine = 0, shared = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & f->groupbit)) mine++;
+    MPI_Allreduce(&mine, &shared, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (shared > 0)
+      vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + " and fix beadrod " + f->id +
+                       " share " + num((long long) shared) + " atoms: a bead belongs to one fix "
+                       "beadrod only");
+  }
+}
+
+// the fibers keep the topology of their rest state: LIGGGHTS has no bond breaking or
+// creation for them, and atoms deleted from a fiber would leave rods without a partner
+void FixBeadRod::check_topology()
+{
+  if (atom->natoms == natoms_known && atom->nbonds == nbonds_known) return;
+  vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + ": the atoms or bonds changed "
+                   "since the rest state was captured (" + num((long long) natoms_known) +
+                   " atoms, " + num((long long) nbonds_known) + " bonds; now " +
+                   num((long long) atom->natoms) + ", " + num((long long) atom->nbonds) +
+                   "): on LIGGGHTS the fibers keep their topology; unfix and define the fix "
+                   "again to capture a new rest state");
+}
+
+void FixBeadRod::setup_pre_force(int /*vflag*/)
+{
+  check_topology();
+  const double cut = comm->cutghost[0];
+  if (cut < 1.2 * rodmax)
+    vf_liggghts::all(lmp, FLERR, "Fix beadrod needs a ghost cutoff of at least 1.2 x the longest "
+                     "rod (" + num(1.2 * rodmax) + " m), have " + num(cut) + " m: use "
+                     "communicate single cutoff <distance>");
+  if (axis_wanted) refresh_axes();
+}
+
+void FixBeadRod::setup(int /*vflag*/)
+{
+  keep_rows = 0;
+  check_timestep();
+  compute();
+}
+
+void FixBeadRod::pre_force(int /*vflag*/)
+{
+  check_topology();
+  if (axis_wanted) refresh_axes();
+}
+
+void FixBeadRod::post_force(int /*vflag*/)
+{
+  compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixBeadRod::partner(int i, int which)
+{
+  const int t = (int) bead[i][which];
+  if (t == 0) return -1;
+  const int j = atom->map(t);
+  if (j < 0 || j >= atom->nlocal + atom->nghost)
+    vf_liggghts::one(lmp, FLERR, "Fix beadrod bead " + num(atom->tag[i]) + " cannot see its rod "
+                     "partner " + num(t) + " at step " + num((long long) update->ntimestep) +
+                     ": the two are farther apart than the ghost cutoff (" +
+                     num(comm->cutghost[0]) + " m): the rod has stretched that far (an unstable "
+                     "run: check the time step and the loads) or the communicate cutoff is too "
+                     "small");
+  return domain->closest_image(i, j);
+}
+
+// the unit tangent and carried fiber length per owned bead, for fluid-load fixes
+void FixBeadRod::refresh_axes()
+{
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    axis[i][0] = axis[i][1] = axis[i][2] = 0.0;
+    carried[i] = 0.0;
+    if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
+    const int h = partner(i, PREV), j = partner(i, NEXT);
+    vf::sub3(x[j >= 0 ? j : i], x[h >= 0 ? h : i], axis[i]);
+    vf::normalize3(axis[i]);
+    carried[i] = 0.5 * (bead[i][LPREV] + bead[i][LNEXT]);
+  }
+}
+
+void *FixBeadRod::extract(const char *name, int &dim)
+{
+  if (strcmp(name, "bead_axis") == 0) {
+    axis_wanted = 1;
+    dim = 2;
+    return (void *) axis;
+  }
+  if (strcmp(name, "bead_length") == 0) {
+    axis_wanted = 1;
+    dim = 1;
+    return (void *) carried;
+  }
+  if (strcmp(name, "dt_stable") == 0) {
+    dim = 1;
+    return (void *) dt_stable;
+  }
+  return NULL;
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string FixBeadRod::likely_cause() const
+{
+  return "timestep " + num(update->dt) + " s, accepted step " + num(dt_stable[0]) + " s (" +
+      (limiting.empty() ? std::string("not checked") : limiting) + "): most likely an unstable "
+      "run; use a smaller timestep or less softening";
+}
+
+void FixBeadRod::check_strain(int i, int j)
+{
+  double d[3];
+  vf::sub3(atom->x[j], atom->x[i], d);
+  const double l0 = bead[i][LNEXT];
+  const double strain = (vf::len3(d) - l0) / l0;
+  strain_local = std::max(strain_local, std::fabs(strain));
+  if (strain_max > 0.0 && !(std::fabs(strain) <= strain_max))
+    vf_liggghts::one(lmp, FLERR, std::string("Fix beadrod ") + id + ": the rod between beads " +
+                     num(atom->tag[i]) + " and " + num((int) bead[i][NEXT]) + " has strain " +
+                     num(strain, 4) + " at step " + num((long long) update->ntimestep) +
+                     ", beyond strain/max " + num(strain_max) + "; " + likely_cause() +
+                     " (strain/max none switches this check off)");
+}
+
+void FixBeadRod::check_speed()
+{
+  if (!(speed_max > 0.0)) return;
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double v2 = vf::dot3(v[i], v[i]);
+    if (!(v2 <= speed_max * speed_max))
+      vf_liggghts::one(lmp, FLERR, std::string("Fix beadrod ") + id + ": bead " +
+                       num(atom->tag[i]) + " moves at " + num(std::sqrt(v2)) + " m/s at step " +
+                       num((long long) update->ntimestep) + ", beyond speed/max " +
+                       num(speed_max) + " m/s; " + likely_cause() +
+                       " (speed/max none switches this check off)");
+  }
+}
+
+void FixBeadRod::grow_buffers(int nall)
+{
+  if (nall <= nmax_buf) return;
+  nmax_buf = atom->nmax;
+  memory->destroy(fbuf);
+  memory->destroy(frame);
+  memory->create(fbuf, nmax_buf, NSLOT * NFB, "beadrod:fbuf");
+  memory->create(frame, nmax_buf, 6, "beadrod:frame");
+}
+
+void FixBeadRod::compute()
+{
+  guard = 1;
+  strain_local = 0.0;
+  strain_all = -1.0;
+  evaluate();
+  guard = 0;
+  check_speed();
+  const int *mask = atom->mask;
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *b = fbuf[i];
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += (b[k] + b[NFB + k]) + b[2 * NFB + k];
+      torque[i][k] += (b[3 + k] + b[NFB + 3 + k]) + b[2 * NFB + 3 + k];
+    }
+  }
+}
+
+// all loads of the fibers into fbuf (owned beads, after the reverse communication) and this
+// rank's elastic energies
+void FixBeadRod::evaluate()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  grow_buffers(nall);
+  comm->forward_comm_fix(this);
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < nall; i++) {
+    for (int k = 0; k < NSLOT * NFB; k++) fbuf[i][k] = 0.0;
+    vf::material_frame(orient[i], &bead[i][E3X], &bead[i][ETAX], frame[i], frame[i] + 3);
+  }
+  auto state = [&](int k) {
+    return vf::RodState{x[k], v[k], omega[k], orient[k], frame[k], frame[k] + 3};
+  };
+  const vf::FiberMaterial mat{youngs, shear, tau, scale_axial, scale_bending, scale_torsion};
+  energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
+    const double *row = bead[i];
+    const int j = partner(i, NEXT), h = partner(i, PREV);
+    const vf::RodState si = state(i);
+    vf::RodState sh{}, sj{};
+    if (h >= 0) sh = state(h);
+    if (j >= 0) sj = state(j);
+    const vf::BeadRest rest{row[LPREV], row[LNEXT], row[DNEXT], row[PHI0], &row[D0X]};
+    vf::bead_terms(mat, rest, 2.0 * atom->radius[i], si, h >= 0 ? &sh : nullptr,
+                   j >= 0 ? &sj : nullptr, &fbuf[i][NFB * SELF],
+                   h >= 0 ? &fbuf[h][NFB * FROM_NEXT] : nullptr,
+                   j >= 0 ? &fbuf[j][NFB * FROM_PREV] : nullptr, energy);
+    if (guard && j >= 0) check_strain(i, j);
+  }
+  comm->reverse_comm_fix(this);
+  energy_reduced = 0;
+}
+
+/* ----------------------------------------------------------------------
+   Time-step safety, as on LAMMPS (docs/fix_beadrod.md): the largest eigenvalue of the
+   mass-scaled stiffness by Lanczos iterations (core stability.h) on central differences of the
+   fix's own loads; the accepted step is DT_SAFETY x the stable step of it.
+------------------------------------------------------------------------- */
+
+namespace {
+constexpr double DT_SAFETY = 0.9;
+constexpr int LANCZOS_STEPS = 60;
+constexpr double PROBE = 1.0e-6;
+const char *const TERM[4] = {"axial", "bending", "torsion", "bead alignment"};
+
+double start_component(int64_t tag, int k)
+{
+  uint64_t z = (uint64_t) tag * 6u + (uint64_t) k + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return (double) (z >> 11) / 4503599627370496.0 - 1.0;
+}
+}    // namespace
+
+void FixBeadRod::probe(const std::vector<int> &dofs, const double *z, double *y, double p[4],
+                       const double e0[4])
+{
+  double **x = atom->x;
+  const double *mass = atom->rmass, *radius = atom->radius;
+  const int n = (int) dofs.size();
+  std::vector<double> sm(n), sj(n), x0(3 * n), q0(4 * n), fpm(12 * n);
+  double big = 0.0, bigall = 0.0;
+  for (int a = 0; a < n; a++) {
+    const int i = dofs[a];
+    sm[a] = std::sqrt(mass[i]);
+    sj[a] = std::sqrt(0.4 * mass[i]) * radius[i];
+    for (int k = 0; k < 3; k++) {
+      big = std::max(big, std::fabs(z[6 * a + k]) / sm[a]);
+      big = std::max(big, std::fabs(z[6 * a + 3 + k]) * radius[i] / sj[a]);
+    }
+  }
+  MPI_Allreduce(&big, &bigall, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (!(bigall > 0.0)) {
+    for (int k = 0; k < 6 * n; k++) y[k] = 0.0;
+    for (int t = 0; t < 4; t++) p[t] = 0.0;
+    return;
+  }
+  const double c = PROBE * rodmin / bigall;
+  for (int a = 0; a < n; a++) {
+    for (int k = 0; k < 3; k++) x0[3 * a + k] = x[dofs[a]][k];
+    for (int k = 0; k < 4; k++) q0[4 * a + k] = orient[dofs[a]][k];
+  }
+  double e[2][4];
+  for (int side = 0; side < 2; side++) {
+    const double sgn = side == 0 ? c : -c;
+    for (int a = 0; a < n; a++) {
+      const int i = dofs[a];
+      double th[3];
+      for (int k = 0; k < 3; k++) {
+        x[i][k] = x0[3 * a + k] + sgn * z[6 * a + k] / sm[a];
+        th[k] = sgn * z[6 * a + 3 + k] / sj[a];
+      }
+      vf::quat_turn(th, &q0[4 * a], orient[i]);
+    }
+    comm->forward_comm();
+    evaluate();
+    MPI_Allreduce(energy, e[side], 4, MPI_DOUBLE, MPI_SUM, world);
+    for (int a = 0; a < n; a++) {
+      const double *b = fbuf[dofs[a]];
+      for (int k = 0; k < 6; k++) fpm[12 * a + 6 * side + k] = (b[k] + b[NFB + k]) + b[2 * NFB + k];
+    }
+  }
+  for (int a = 0; a < n; a++) {
+    for (int k = 0; k < 3; k++) x[dofs[a]][k] = x0[3 * a + k];
+    for (int k = 0; k < 4; k++) orient[dofs[a]][k] = q0[4 * a + k];
+    for (int k = 0; k < 6; k++)
+      y[6 * a + k] = -(fpm[12 * a + k] - fpm[12 * a + 6 + k]) / (2.0 * c) / (k < 3 ? sm[a] : sj[a]);
+  }
+  for (int t = 0; t < 4; t++) p[t] = (e[0][t] + e[1][t] - 2.0 * e0[t]) / (c * c);
+}
+
+FixBeadRod::Mode FixBeadRod::highest_mode(double sa, double sb, double st)
+{
+  scale_axial = sa;
+  scale_bending = sb;
+  scale_torsion = st;
+  const double tau_run = tau;
+  tau = 0.0;
+  grow_buffers(atom->nlocal + atom->nghost);
+  std::vector<int> dofs;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && on_fiber(i)) dofs.push_back(i);
+  const int n = 6 * (int) dofs.size();
+  int nall = 0;
+  MPI_Allreduce(&n, &nall, 1, MPI_INT, MPI_SUM, world);
+  double e0[4], p[4];
+  evaluate();
+  MPI_Allreduce(energy, e0, 4, MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> start(n), ritz, y(n);
+  for (int a = 0; a < (int) dofs.size(); a++)
+    for (int k = 0; k < 6; k++) start[6 * a + k] = start_component(atom->tag[dofs[a]], k);
+  auto apply = [&](const double *z, double *out) { probe(dofs, z, out, p, e0); };
+  auto dot = [&](const double *u, const double *v) {
+    double loc = 0.0, sum = 0.0;
+    for (int k = 0; k < n; k++) loc += u[k] * v[k];
+    MPI_Allreduce(&loc, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+    return sum;
+  };
+  Mode m;
+  m.lambda = vf::lanczos_max(n, apply, dot, start, std::min(LANCZOS_STEPS, nall), ritz);
+  probe(dofs, ritz.data(), y.data(), p, e0);
+  double rot = 0.0;
+  for (int a = 0; a < (int) dofs.size(); a++)
+    for (int k = 3; k < 6; k++) rot += ritz[6 * a + k] * ritz[6 * a + k];
+  m.rotation = 0.0;
+  MPI_Allreduce(&rot, &m.rotation, 1, MPI_DOUBLE, MPI_SUM, world);
+  double ptot = 0.0;
+  for (int t = 0; t < 4; t++) ptot += std::max(p[t], 0.0);
+  for (int t = 0; t < 4; t++) m.share[t] = ptot > 0.0 ? std::max(p[t], 0.0) / ptot : 0.0;
+  comm->forward_comm();
+  tau = tau_run;
+  return m;
+}
+
+double FixBeadRod::soften(int knob, double sa, double sb, double st, double lambda_ok)
+{
+  const double aim = 0.97 * lambda_ok;
+  double s = 1.0;
+  for (int it = 0; it < 40; it++) {
+    const Mode m = highest_mode(knob != 1 ? s * sa : sa, sb, knob != 0 ? s * st : st);
+    if (m.lambda <= lambda_ok) {
+      const double p10 = std::pow(10.0, std::floor(std::log10(s)) - 3);
+      return std::floor(s / p10) * p10;
+    }
+    const double share = (knob != 1 ? m.share[0] : 0.0) + (knob != 0 ? m.share[2] + m.share[3] : 0.0);
+    const double slope = share * m.lambda / s;
+    double next = slope > 0.0 ? s - (m.lambda - aim) / slope : 0.5 * s;
+    s = std::min(std::max(next, 0.01 * s), 0.95 * s);
+  }
+  vf_liggghts::all(lmp, FLERR, "Fix beadrod dtcheck auto could not find stiffness factors for "
+                   "timestep " + num(update->dt) + " s");
+}
+
+std::string FixBeadRod::mode_name(const Mode &m) const
+{
+  int top = 0;
+  for (int t = 1; t < 4; t++)
+    if (m.share[t] > m.share[top]) top = t;
+  return std::string(TERM[top]) + " mode";
+}
+
+void FixBeadRod::check_timestep()
+{
+  const double dt = update->dt;
+  const double key[6] = {dt, tau, scale_user[0], scale_user[1], scale_user[2], (double) dtcheck};
+  if (!(checked && std::equal(key, key + 6, checked_key))) {
+    const double ok = std::pow(vf::stable_omega(dt / DT_SAFETY, tau), 2);
+    auto limit = [&](double lambda) { return DT_SAFETY * vf::stable_dt(std::sqrt(lambda), tau); };
+    auto details = [&](const Mode &m) {
+      return "its elastic energy " + num(100 * m.share[0], 2) + " % axial, " +
+          num(100 * m.share[1], 2) + " % bending, " + num(100 * m.share[2], 2) + " % torsion, " +
+          num(100 * m.share[3], 2) + " % bead alignment";
+    };
+    double sa = scale_user[0], sb = scale_user[1], st = scale_user[2];
+    const Mode bend = highest_mode(0.0, sb, 0.0);
+    Mode full = highest_mode(sa, sb, st);
+    if (dtcheck == DT_AUTO && full.lambda > ok) {
+      if (bend.lambda > ok)
+        vf_liggghts::all(lmp, FLERR, "Fix beadrod timestep " + num(dt) + " s exceeds the largest "
+                         "stable step of the bending mode, " + num(limit(bend.lambda)) + " s (" +
+                         details(bend) + "), which dtcheck auto does not soften");
+      if (highest_mode(0.0, sb, st).lambda > ok) st *= soften(1, 0.0, sb, st, ok);
+      if (highest_mode(sa, sb, 0.0).lambda > ok) sa *= soften(0, sa, sb, 0.0, ok);
+      if (highest_mode(sa, sb, st).lambda > ok) {
+        const double c = soften(2, sa, sb, st, ok);
+        sa *= c;
+        st *= c;
+      }
+      full = highest_mode(sa, sb, st);
+    }
+    scale_axial = sa;
+    scale_bending = sb;
+    scale_torsion = st;
+    dt_stable[0] = limit(full.lambda);
+    dt_stable[1] = limit(bend.lambda);
+    std::copy(key, key + 6, checked_key);
+    checked = 1;
+    limiting = mode_name(full);
+    if (dt > dt_stable[0]) {
+      const std::string msg = "Fix beadrod timestep " + num(dt) + " s exceeds the largest stable "
+          "step of the " + limiting + ", " + num(dt_stable[0]) + " s (" + details(full) +
+          "); use timestep <= " + num(dt_stable[0]);
+      if (dtcheck != DT_WARN) vf_liggghts::all(lmp, FLERR, msg);
+      if (comm->me == 0) error->warning(FLERR, msg.c_str());
+    }
+  }
+  vf_liggghts::log(lmp, "fix beadrod: largest stable step " + num(dt_stable[0]) + " s (" +
+                            limiting + "), of the bending springs alone " + num(dt_stable[1]) +
+                            " s; timestep " + num(dt) + " s; stiffness scales axial " +
+                            num(scale_axial) + " bending " + num(scale_bending) + " torsion " +
+                            num(scale_torsion) + "\n");
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixBeadRod::compute_scalar()
+{
+  if (!energy_reduced) {
+    MPI_Allreduce(energy, energy_all, 4, MPI_DOUBLE, MPI_SUM, world);
+    energy_reduced = 1;
+  }
+  return energy_all[0] + energy_all[1] + energy_all[2] + energy_all[3];
+}
+
+double FixBeadRod::compute_vector(int n)
+{
+  if (n == 6) {
+    if (strain_all < 0.0) MPI_Allreduce(&strain_local, &strain_all, 1, MPI_DOUBLE, MPI_MAX, world);
+    return std::max(strain_all, 0.0);
+  }
+  if (n >= 4) return dt_stable[n - 4];
+  compute_scalar();
+  return energy_all[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBeadRod::grow_arrays(int nmax)
+{
+  memory->grow(bead, nmax, NVAL, "beadrod:bead");
+  memory->grow(orient, nmax, 4, "beadrod:orient");
+  memory->grow(axis, nmax, 3, "beadrod:axis");
+  memory->grow(carried, nmax, "beadrod:carried");
+}
+
+// LIGGGHTS calls set_arrays for every atom of the group at the first setup after the fix was
+// defined (after pre_set_arrays): those atoms hold their captured rest state; set_arrays for
+// atoms created later gives them no rods
+void FixBeadRod::pre_set_arrays()
+{
+  keep_rows = 1;
+}
+
+void FixBeadRod::set_arrays(int i)
+{
+  if (keep_rows) return;
+  for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
+  set_orient_identity(i);
+}
+
+void FixBeadRod::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NVAL; k++) bead[j][k] = bead[i][k];
+  for (int k = 0; k < 4; k++) orient[j][k] = orient[i][k];
+}
+
+int FixBeadRod::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NVAL; k++) buf[k] = bead[i][k];
+  for (int k = 0; k < 4; k++) buf[NVAL + k] = orient[i][k];
+  return NVAL + 4;
+}
+
+int FixBeadRod::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NVAL; k++) bead[nlocal][k] = buf[k];
+  for (int k = 0; k < 4; k++) orient[nlocal][k] = buf[NVAL + k];
+  return NVAL + 4;
+}
+
+int FixBeadRod::pack_restart(int i, double *buf)
+{
+  buf[0] = size_restart(0);
+  for (int k = 0; k < NVAL; k++) buf[1 + k] = bead[i][k];
+  for (int k = 0; k < 4; k++) buf[1 + NVAL + k] = orient[i][k];
+  return size_restart(0);
+}
+
+void FixBeadRod::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  if (static_cast<int>(extra[nlocal][m]) != size_restart(0))
+    vf_liggghts::one(lmp, FLERR, std::string("Fix beadrod ") + id + ": the restart file holds " +
+                     num(static_cast<int>(extra[nlocal][m]) - 1) + " values per bead, this fix "
+                     "needs " + num(size_restart(0) - 1));
+  m++;
+  for (int k = 0; k < NVAL; k++) bead[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < 4; k++) orient[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixBeadRod::size_restart(int /*nlocal*/)
+{
+  return NVAL + 5;
+}
+
+int FixBeadRod::maxsize_restart()
+{
+  return NVAL + 5;
+}
+
+int FixBeadRod::pack_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    for (int d = 0; d < 3; d++) buf[m++] = atom->v[j][d];
+    for (int d = 0; d < 3; d++) buf[m++] = atom->omega[j][d];
+    for (int d = 0; d < 4; d++) buf[m++] = orient[j][d];
+    for (int d = 0; d < 6; d++) buf[m++] = bead[j][E3X + d];
+  }
+  return NFWD;    // LAMMPS 2013: values per atom
+}
+
+void FixBeadRod::unpack_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int d = 0; d < 3; d++) atom->v[i][d] = buf[m++];
+    for (int d = 0; d < 3; d++) atom->omega[i][d] = buf[m++];
+    for (int d = 0; d < 4; d++) orient[i][d] = buf[m++];
+    for (int d = 0; d < 6; d++) bead[i][E3X + d] = buf[m++];
+  }
+}
+
+int FixBeadRod::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < NSLOT * NFB; k++) buf[m++] = fbuf[i][k];
+  return NSLOT * NFB;    // LAMMPS 2013: values per atom
+}
+
+void FixBeadRod::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int d = 0; d < NSLOT * NFB; d++) fbuf[list[k]][d] += buf[m++];
+}
+
+double FixBeadRod::memory_usage()
+{
+  return (double) atom->nmax * (NVAL + 4 + 4) * sizeof(double) +
+      (double) nmax_buf * (NSLOT * NFB + 6) * sizeof(double);
+}

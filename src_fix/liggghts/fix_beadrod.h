@@ -1,0 +1,113 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   vortexfiber: fix beadrod on LIGGGHTS 3.8.0 (docs/engines.md). The same fiber as the LAMMPS
+   fix (physics in src_fix/core/); this class is the LIGGGHTS glue: the rest state is gathered
+   on every rank, the bead orientations are carried by the fix (the sphere atoms of LIGGGHTS
+   have no quaternion), the fibers keep their topology for the whole run.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+#else
+
+#ifndef VF_LIGGGHTS_FIX_BEADROD_H
+#define VF_LIGGGHTS_FIX_BEADROD_H
+
+#include "fix.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixBeadRod : public Fix {
+ public:
+  FixBeadRod(class LAMMPS *, int, char **);
+  ~FixBeadRod();
+  int setmask();
+  void init();
+  void setup(int);
+  void setup_pre_force(int);
+  void post_integrate();
+  void pre_force(int);
+  void post_force(int);
+  double compute_scalar();
+  double compute_vector(int);
+
+  void grow_arrays(int);
+  void copy_arrays(int, int, int);
+  void pre_set_arrays();
+  void set_arrays(int);
+  int pack_exchange(int, double *);
+  int unpack_exchange(int, double *);
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
+  int pack_comm(int, int *, double *, int, int *);
+  void unpack_comm(int, int, double *);
+  int pack_reverse_comm(int, int, double *);
+  void unpack_reverse_comm(int, int *, double *);
+  double memory_usage();
+  void *extract(const char *, int &);
+
+  // per-bead rest state, one row of `bead` per atom (owned and ghost)
+  enum { PREV, NEXT, LPREV, LNEXT, DPREV, DNEXT, D0X, D0Y, D0Z, PHI0, E3X, E3Y, E3Z,
+         ETAX, ETAY, ETAZ, NVAL };
+
+ private:
+  double youngs, shear, tau;
+  double scale_user[3];
+  double scale_axial, scale_bending, scale_torsion;
+  int rest_straight;
+  int nfibers;
+  int dtcheck;
+  double energy[4], energy_all[4];
+  int energy_reduced;
+  double dt_stable[2];
+  double rodmax, rodmin;
+  bigint natoms_known, nbonds_known;
+  double checked_key[6];
+  int checked;
+  std::string limiting;
+  double strain_max, speed_max;
+  double strain_local, strain_all;
+  int guard;
+  int axis_wanted;
+  double **axis;
+  double *carried;
+  double **bead;
+  double **orient;    // bead orientation (w x y z, body -> space)
+  double **fbuf;
+  double **frame;
+  int nmax_buf;
+  int keep_rows;    // the first setup's set_arrays pass over the group leaves the rows alone
+
+  struct Mode {
+    double lambda;
+    double share[4];
+    double rotation;
+  };
+
+  void set_orient_identity(int i);
+  void capture_rest_state();
+  void check_topology();
+  void grow_buffers(int nall);
+  void evaluate();
+  void compute();
+  void check_timestep();
+  void refresh_axes();
+  void check_speed();
+  void check_strain(int i, int j);
+  std::string likely_cause() const;
+  Mode highest_mode(double sa, double sb, double st);
+  double soften(int knob, double sa, double sb, double st, double lambda_ok);
+  void probe(const std::vector<int> &dofs, const double *z, double *y, double p[4],
+             const double e0[4]);
+  std::string mode_name(const Mode &m) const;
+  int partner(int i, int which);
+  bool on_fiber(int i) const { return bead[i][PREV] != 0.0 || bead[i][NEXT] != 0.0; }
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

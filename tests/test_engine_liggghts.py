@@ -1,0 +1,152 @@
+"""The validation cases on Debian's LIGGGHTS 3.8.0 (``vortexfiber-liggghts``: ``atom_style hybrid
+molecular sphere``, bead orientations carried by fix beadrod, ``fix nve/sphere``; its input scripts in
+input_scripts/liggghts/) against the PyPI build running the LAMMPS scripts of input_scripts/, each on 1
+and 2 ranks: every number a case reports agrees to 1e-8 relative (docs/engines.md). Skipped only when
+Debian's LIGGGHTS is not installed; installed but without a built ``vortexfiber-liggghts`` the tests fail
+and say how to build it."""
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from vortexfiber import run
+import channel_cantilever
+from conftest import REPO
+
+LIGGGHTS_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/libliggghts.so.3")
+TOL = 1e-8
+SCRIPTS = REPO / "input_scripts"
+
+pytestmark = pytest.mark.skipif(
+    not LIGGGHTS_LIB.is_file(),
+    reason="Debian's LIGGGHTS is not installed (apt-get install liggghts libliggghts-dev)")
+
+
+def _final(path: pathlib.Path) -> np.ndarray:
+    """Rows of a write_dump file sorted by atom ID: id x y z vx vy vz wx wy wz."""
+    return np.loadtxt(path, skiprows=9, ndmin=2)
+
+
+def _dump_frames(path: pathlib.Path) -> tuple[np.ndarray, np.ndarray]:
+    """Steps and rows of a one-atom dump file (every frame: id x y z omegax)."""
+    lines = path.read_text().splitlines()
+    steps, rows = [], []
+    for k, line in enumerate(lines):
+        if line.startswith("ITEM: TIMESTEP"):
+            steps.append(int(lines[k + 1]))
+        elif line.startswith("ITEM: ATOMS"):
+            rows.append([float(v) for v in lines[k + 1].split()])
+    return np.array(steps), np.array(rows)
+
+
+def cantilever(alpha: float):
+    def case(tmp: pathlib.Path, engine: str) -> dict:
+        dump = tmp / "final.dump"
+        script = SCRIPTS / ("liggghts" if engine == "liggghts" else "") / "in.cantilever_tip"
+        return {"script": script, "vars": {"alpha": alpha, "steps": 1000, "dump": dump},
+                "read": lambda: {"state": _final(dump)[:, 1:]}}
+    return case
+
+
+def bending(tmp: pathlib.Path, engine: str) -> dict:
+    """Free bending vibration, 2000 steps: the tip's y every 20 steps."""
+    if engine == "liggghts":
+        trace = tmp / "trace.dump"
+
+        def read():
+            steps, rows = _dump_frames(trace)
+            keep = steps > 0     # the PyPI script's fix print starts at step 20
+            return {"trace": rows[keep, 2]}
+        return {"script": SCRIPTS / "liggghts" / "in.cantilever_vibration",
+                "vars": {"steps": 2000, "out": trace, "dump": tmp / "final.dump"}, "read": read}
+    trace = tmp / "trace.txt"
+    return {"script": SCRIPTS / "in.cantilever_vibration",
+            "vars": {"mode": "bending", "steps": 2000, "out": trace},
+            "read": lambda: {"trace": np.loadtxt(trace, comments="#")[:, 1]}}
+
+
+def channel(tmp: pathlib.Path, engine: str) -> dict:
+    """The Lawryshyn cantilever in channel flow (fix cfd/drag, field drag, stokes law), 3000 steps."""
+    style = "bpm/sphere" if engine == "pypi" else "hybrid bond sphere"
+    data, grid, _ = channel_cantilever.make_case(tmp, 20, atom_style=style)
+    script = SCRIPTS / ("liggghts" if engine == "liggghts" else "") / "in.cantilever_channel"
+    return {"script": script,
+            "vars": {"data": data, "field": grid, "L": channel_cantilever.L, "dt": 1e-7, "nsteps": 3000,
+                     "gamma": 1e-9, "dump": tmp / "final.dump"},
+            "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:]}}
+
+
+CASES = {
+    "cantilever_small": cantilever(0.03),
+    "cantilever_elastica": cantilever(2.0),
+    "bending_frequency": bending,
+    "channel_cantilever": channel,
+}
+
+_results: dict = {}
+
+
+def _run(name: str, engine: str, nprocs: int, tmp_factory) -> dict:
+    key = (name, engine, nprocs)
+    if key not in _results:
+        tmp = tmp_factory.mktemp(f"{name}_{engine}_{nprocs}")
+        case = CASES[name](tmp, engine)
+        run.run_script(case["script"], {"repo": REPO, **case["vars"]}, nprocs=nprocs, cwd=tmp,
+                       log=str(tmp / "log.lammps"), engine=engine, timeout=600)
+        _results[key] = case["read"]()
+    return _results[key]
+
+
+def _rel(a, b) -> float:
+    """Largest |a - b| relative to the largest |b|."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert a.shape == b.shape, (a.shape, b.shape)
+    assert np.abs(b).max() > 0.0, "a case must report something that is not all zero"
+    return float(np.abs(a - b).max() / np.abs(b).max())
+
+
+@pytest.fixture(scope="module")
+def launcher():
+    return run.liggghts_launcher()     # fails with how to build it
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("name", list(CASES))
+def test_liggghts_agrees_with_pypi(launcher, tmp_path_factory, name, nprocs):
+    ref = _run(name, "pypi", nprocs, tmp_path_factory)
+    got = _run(name, "liggghts", nprocs, tmp_path_factory)
+    assert ref.keys() == got.keys()
+    for k in ref:
+        r = _rel(got[k], ref[k])
+        print(f"{name} {nprocs} ranks {k}: relative difference {r:.3g}")
+        assert r <= TOL, (name, nprocs, k, r)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_fiber_settles_on_liggghts_mesh_wall(launcher, tmp_path, nprocs):
+    """A fiber moving down at 1 m/s onto a plate of LIGGGHTS's own fix mesh/surface + fix wall/gran
+    (Hertz), beside fix beadrod and fix cfd/drag (still air), then damped to rest: no bead passes
+    the plate (the lowest centre stays above 0.85 bead radii), the fiber comes to rest within two
+    bead diameters of it, and nothing is NaN."""
+    from vortexfiber import fiber, field, geometry
+
+    radius = 10e-6
+    f = fiber.straight(0.6e-3, n_rods=20, start=(-0.3e-3, 0.0, 4 * radius), direction=(1, 0, 0.1))
+    box = (-1.2e-3, 1.2e-3, -1.2e-3, 1.2e-3, -0.2e-3, 0.3e-3)
+    data = fiber.write_data(tmp_path / "fiber.data", f, box=box, atom_style="hybrid bond sphere")
+    still = field.from_function(field.Uniform((0.0, 0.0, 0.0)), box, 1e-4, 1.225, 1.8e-5).write_vtk(tmp_path / "still.vtk")
+    plate = geometry.write_plate(tmp_path / "plate.stl")
+    dump, ztrace = tmp_path / "final.dump", tmp_path / "zmin.txt"
+    run.run_script(SCRIPTS / "liggghts" / "in.fiber_settle_mesh",
+                   {"data": data, "field": still, "plate": plate, "dump": dump, "zmin_file": ztrace},
+                   nprocs=nprocs, cwd=tmp_path, log=str(tmp_path / "log.lammps"), engine="liggghts", timeout=600)
+    state = _final(dump)
+    zmin = np.loadtxt(ztrace, comments="#")
+    assert np.isfinite(state).all() and np.isfinite(zmin).all()
+    assert zmin[0] == pytest.approx(4 * radius)
+    assert zmin.min() > 0.85 * radius, zmin.min()          # stopped at the plate, not through it
+    assert zmin.min() < 1.0 * radius                       # it did reach the plate
+    assert state[:, 3].min() < 5 * radius                  # at rest on (near) the plate
+    assert np.abs(state[:, 4:7]).max() < 0.05              # from 1 m/s to rest
