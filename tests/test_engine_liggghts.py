@@ -150,3 +150,43 @@ def test_fiber_settles_on_liggghts_mesh_wall(launcher, tmp_path, nprocs):
     assert zmin.min() < 1.0 * radius                       # it did reach the plate
     assert state[:, 3].min() < 5 * radius                  # at rest on (near) the plate
     assert np.abs(state[:, 4:7]).max() < 0.05              # from 1 m/s to rest
+
+
+def _cantilever_script(tmp: pathlib.Path, extra: str) -> pathlib.Path:
+    """The 50-rod cantilever of in.cantilever_tip on LIGGGHTS with extra commands after fix beadrod."""
+    text = f"""units si
+atom_style hybrid molecular sphere
+boundary f f f
+atom_modify map array sort 0 0
+read_data {SCRIPTS / "data" / "cantilever_50.hybrid.data"}
+bond_style harmonic
+bond_coeff * 0.0 0.0
+communicate single cutoff 1e-4 vel yes
+fix br all beadrod 8e9 nu 0.0
+fix nve all nve/sphere
+timestep 6.6e-9
+{extra}
+run 10
+"""
+    path = tmp / "in.case"
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("keyword", ["dispersion drw", "seed 4"])
+def test_liggghts_cfd_drag_refuses_dispersion(launcher, tmp_path, keyword):
+    from vortexfiber import field
+    grid = field.from_function(field.Uniform((0.0, 0.0, 0.0)), (-2e-4, 1.2e-3, -1.2e-3, 1.2e-3, -1e-4, 1e-4), 1e-4,
+                               1.225, 1.8e-5).write_vtk(tmp_path / "still.vtk")
+    script = _cantilever_script(tmp_path, f"fix drag all cfd/drag {grid} {keyword}")
+    proc = run.run_script(script, nprocs=1, cwd=tmp_path, engine="liggghts", check=False, timeout=120)
+    assert proc.returncode != 0
+    assert f"keyword {keyword.split()[0]}: turbulent dispersion is not available on LIGGGHTS" in proc.stdout + proc.stderr
+
+
+def test_liggghts_beadrod_stops_on_a_topology_change(launcher, tmp_path):
+    script = _cantilever_script(tmp_path, "run 0\ndelete_bonds all bond 1 remove")
+    proc = run.run_script(script, nprocs=1, cwd=tmp_path, engine="liggghts", check=False, timeout=120)
+    assert proc.returncode != 0
+    assert "the atoms or bonds changed since the rest state was captured (51 atoms, 50 bonds; now 51, 0)" \
+        in proc.stdout + proc.stderr
