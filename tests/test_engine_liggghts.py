@@ -3,7 +3,7 @@ molecular sphere``, bead orientations carried by fix beadrod, ``fix nve/sphere``
 input_scripts/liggghts/) against the PyPI build running the LAMMPS scripts of input_scripts/, each on 1
 and 2 ranks: every number a case reports agrees to 1e-8 relative (docs/engines.md). Skipped only when
 Debian's LIGGGHTS is not installed; installed but without a built ``vortexfiber-liggghts`` the tests fail
-and say how to build it."""
+and say how to build it. The launcher look-up and the scenes' refusal of the engine are checked without it."""
 from __future__ import annotations
 
 import pathlib
@@ -19,7 +19,7 @@ LIGGGHTS_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/libliggghts.so.3")
 TOL = 1e-8
 SCRIPTS = REPO / "input_scripts"
 
-pytestmark = pytest.mark.skipif(
+needs_liggghts = pytest.mark.skipif(
     not LIGGGHTS_LIB.is_file(),
     reason="Debian's LIGGGHTS is not installed (apt-get install liggghts libliggghts-dev)")
 
@@ -112,6 +112,7 @@ def launcher():
     return run.liggghts_launcher()     # fails with how to build it
 
 
+@needs_liggghts
 @pytest.mark.parametrize("nprocs", [1, 2])
 @pytest.mark.parametrize("name", list(CASES))
 def test_liggghts_agrees_with_pypi(launcher, tmp_path_factory, name, nprocs):
@@ -124,6 +125,7 @@ def test_liggghts_agrees_with_pypi(launcher, tmp_path_factory, name, nprocs):
         assert r <= TOL, (name, nprocs, k, r)
 
 
+@needs_liggghts
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_fiber_settles_on_liggghts_mesh_wall(launcher, tmp_path, nprocs):
     """A fiber moving down at 1 m/s onto a plate of LIGGGHTS's own fix mesh/surface + fix wall/gran
@@ -173,6 +175,7 @@ run 10
     return path
 
 
+@needs_liggghts
 @pytest.mark.parametrize("keyword", ["dispersion drw", "seed 4"])
 def test_liggghts_cfd_drag_refuses_dispersion(launcher, tmp_path, keyword):
     from vortexfiber import field
@@ -184,9 +187,29 @@ def test_liggghts_cfd_drag_refuses_dispersion(launcher, tmp_path, keyword):
     assert f"keyword {keyword.split()[0]}: turbulent dispersion is not available on LIGGGHTS" in proc.stdout + proc.stderr
 
 
+@needs_liggghts
 def test_liggghts_beadrod_stops_on_a_topology_change(launcher, tmp_path):
     script = _cantilever_script(tmp_path, "run 0\ndelete_bonds all bond 1 remove")
     proc = run.run_script(script, nprocs=1, cwd=tmp_path, engine="liggghts", check=False, timeout=120)
     assert proc.returncode != 0
     assert "the atoms or bonds changed since the rest state was captured (51 atoms, 50 bonds; now 51, 0)" \
         in proc.stdout + proc.stderr
+
+
+def test_liggghts_launcher_from_the_environment(tmp_path, monkeypatch):
+    monkeypatch.setenv("VORTEXFIBER_LIGGGHTS", str(tmp_path / "nowhere"))
+    with pytest.raises(FileNotFoundError, match="VORTEXFIBER_LIGGGHTS=.*nowhere: no such file"):
+        run.liggghts_launcher()
+    exe = tmp_path / "vortexfiber-liggghts"
+    exe.write_text("")
+    monkeypatch.setenv("VORTEXFIBER_LIGGGHTS", str(exe))
+    assert run.liggghts_launcher() == exe
+    assert run._command("liggghts", 1) == [str(exe)]
+    assert run._command("liggghts", 2)[-3:] == ["-np", "2", str(exe)]
+
+
+def test_scenes_refuse_the_liggghts_engine(tmp_path):
+    from vortexfiber import scenefile
+    files = scenefile.load(REPO / "examples" / "box_fibers" / "box_fibers.toml").write(tmp_path / "scene")
+    with pytest.raises(ValueError, match="scenes are written for LAMMPS and do not run on LIGGGHTS"):
+        files.run(engine="liggghts", progress=False)
