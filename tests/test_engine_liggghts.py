@@ -57,8 +57,8 @@ def bending(tmp: pathlib.Path, engine: str) -> dict:
 
         def read():
             steps, rows = _dump_frames(trace)
-            keep = steps > 0     # the PyPI script's fix print starts at step 20
-            return {"trace": rows[keep, 2]}
+            assert (steps == np.arange(0, 2001, 20)).all(), steps
+            return {"trace": rows[:, 2]}
         return {"script": SCRIPTS / "liggghts" / "in.cantilever_vibration",
                 "vars": {"steps": 2000, "out": trace, "dump": tmp / "final.dump"}, "read": read}
     trace = tmp / "trace.txt"
@@ -147,7 +147,7 @@ def test_fiber_settles_on_liggghts_mesh_wall(launcher, tmp_path, nprocs):
     state = _final(dump)
     zmin = np.loadtxt(ztrace, comments="#")
     assert np.isfinite(state).all() and np.isfinite(zmin).all()
-    assert zmin[0] == pytest.approx(4 * radius)
+    assert zmin[0] > 3.5 * radius                          # step 100: still falling
     assert zmin.min() > 0.85 * radius, zmin.min()          # stopped at the plate, not through it
     assert zmin.min() < 1.0 * radius                       # it did reach the plate
     assert state[:, 3].min() < 5 * radius                  # at rest on (near) the plate
