@@ -18,7 +18,6 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
-#include "neighbor.h"
 #include "update.h"
 
 #include "beadrod.h"
@@ -29,7 +28,6 @@
 #include "vec3.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
