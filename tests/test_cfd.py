@@ -166,7 +166,7 @@ def test_export_samples_the_cells_not_the_wall_points(tmp_path):
 
 def test_explicit_cfd_dir_wins_over_the_shipped_field(tmp_path):
     """A sweep on another mesh level (--cfd-dir) must use that folder's field for B too, not the
-    shipped medium-mesh one; without the folder, B falls back to the shipped field."""
+    shipped one; without the folder, B falls back to the shipped field."""
     import json
     from dataclasses import asdict
 
