@@ -14,6 +14,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace vf_liggghts {
@@ -36,17 +37,24 @@ inline void log(LAMMPS_NS::LAMMPS *lmp, const std::string &msg)
   if (lmp->logfile) fputs(msg.c_str(), lmp->logfile);
 }
 
+// a copy of the message that is never freed: LIGGGHTS keeps the pointer and prints the message
+// again while the process exits, after the caller's strings are gone
+inline const char *lasting(const std::string &msg)
+{
+  return strdup(msg.c_str());
+}
+
 [[noreturn]] inline void all(LAMMPS_NS::LAMMPS *lmp, const char *file, int line,
                              const std::string &msg)
 {
-  lmp->error->all(file, line, msg.c_str());
+  lmp->error->all(file, line, lasting(msg));
   exit(1);    // not reached: Error::all ends the run
 }
 
 [[noreturn]] inline void one(LAMMPS_NS::LAMMPS *lmp, const char *file, int line,
                              const std::string &msg)
 {
-  lmp->error->one(file, line, msg.c_str());
+  lmp->error->one(file, line, lasting(msg));
   exit(1);
 }
 
