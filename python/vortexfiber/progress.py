@@ -172,7 +172,7 @@ def run_process(cmd: Sequence[str], on_line: Callable[[str], None], cwd=None,
     """Like ``subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)``, handing each
     line of stdout to ``on_line`` as it comes."""
     with subprocess.Popen(list(cmd), cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                          bufsize=1) as p:
+                          errors="replace", bufsize=1) as p:
         err: list[str] = []
         reader = threading.Thread(target=lambda: err.append(p.stderr.read()), daemon=True)
         reader.start()

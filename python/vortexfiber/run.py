@@ -119,7 +119,8 @@ def run_script(script: str | pathlib.Path, variables: Mapping[str, object] | Non
         cmd += ["-var", str(k), str(v)]
     cmd += ["-log", log or "none"] + list(extra_args)
     if progress is None:
-        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace",
+                              timeout=timeout)    # an engine may print bytes that are no UTF-8
     else:
         try:
             proc = run_process(cmd + ["-nonbuf"], progress.feed, cwd=cwd, timeout=timeout)
