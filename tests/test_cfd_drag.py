@@ -599,6 +599,47 @@ def test_range_warning_reaches_rank_zero(tmp_path):
         assert abs(float(warn[0].split("Re_p = ")[1].split()[0].rstrip(",")) / Re[2] - 1) < 1e-5, warn[0]
 
 
+CROSSING_SCRIPT = """
+units si
+atom_style sphere
+boundary f f f
+{procs}
+region b block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3
+create_box 1 b
+create_atoms 1 single 5e-4 0 0
+set group all diameter 20e-6 density 1540
+velocity all set 50 0 0
+fix d all cfd/drag {grid} drag sphere
+fix n all nve/sphere
+timestep 1e-8
+run 600
+"""
+
+
+def test_range_warning_for_a_bead_that_leaves_the_range_between_checks(tmp_path):
+    """The range is checked at run start, every 1000 steps and at the run's end (not every step):
+    a bead that crosses Re_p = 2e5 (sphere law) at about step 400 of a 600-step run is reported
+    once, at the end, as the worst since the start check: step 600 and its Re_p there. (A gas of
+    tiny viscosity makes Re_p large while the drag stays too weak to slow the bead.)"""
+    rho, mu, A = 1e-3, 1.8e-11, 1.1e5
+    g = field.from_function(lambda p: np.stack([0 * p[..., 0], A * (p[..., 0] + 1e-3), 0 * p[..., 0]], axis=-1),
+                            (-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3), 2.5e-4, rho, mu)
+    grid = g.write_vtk(tmp_path / "shear.vtk")
+    re_at = lambda x: rho * D * math.hypot(50.0, A * (x + 1e-3)) / mu
+    assert re_at(5e-4) < 2e5 < re_at(8e-4)
+    for np_ in (1, 2):
+        d = tmp_path / f"r{np_}"
+        d.mkdir()
+        script = d / "in.cross"
+        script.write_text(CROSSING_SCRIPT.format(grid=grid, procs="processors 2 1 1" if np_ == 2 else ""))
+        proc = run.run_script(script, nprocs=np_, cwd=d, log=str(d / "log.lammps"))
+        warn = [ln for ln in (d / "log.lammps").read_text().splitlines() if "WARNING" in ln and "Re_p" in ln]
+        assert len(warn) == 1, (np_, warn, proc.stdout[-2000:])
+        assert "bead 1 has Re_p = " in warn[0] and "at step 600," in warn[0], warn[0]
+        Re = float(warn[0].split("Re_p = ")[1].split()[0].rstrip(","))
+        assert abs(Re / re_at(5e-4 + 600 * 1e-8 * 50.0) - 1) < 1e-4, warn[0]
+
+
 def test_masked_cell_is_an_error_by_default(lmp, tmp_path):
     ch = field.PlanePoiseuille(u_max=1.0, height=1e-3, lo=0.5e-4, flow_axis=0, wall_axis=2)
     g = field.from_function(ch, (-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3), 2.5e-4, RHO, MU, mask=ch.inside)

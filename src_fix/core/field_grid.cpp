@@ -241,6 +241,30 @@ void FieldGrid::read_vtk(const std::string &filename)
   }
   if (!have_vel) fail(filename, "no 'velocity' array (3 components) in the point data");
   if (!has_omega) derive_omega();
+  pack();
+}
+
+void FieldGrid::pack()
+{
+  const long np = npoints();
+  rec.assign((size_t) REC * np, 0.0);
+  for (long p = 0; p < np; p++) {
+    double *r = &rec[(size_t) REC * p];
+    for (int d = 0; d < 3; d++) {
+      r[RU + d] = vel[3 * p + d];
+      r[RO + d] = omg[3 * p + d];
+    }
+    if (has_density) r[RRHO] = rho[p];
+    if (has_viscosity) r[RMU] = mu[p];
+    if (has_mask) r[RMASK] = msk[p];
+  }
+  for (int m = 0; m < 8; m++)
+    corner[m] = REC * index(m & 1, (m >> 1) & 1, (m >> 2) & 1);
+  std::vector<double>().swap(vel);
+  std::vector<double>().swap(msk);
+  std::vector<double>().swap(omg);
+  std::vector<double>().swap(rho);
+  std::vector<double>().swap(mu);
 }
 
 void FieldGrid::check_turbulence() const
@@ -252,7 +276,7 @@ void FieldGrid::check_turbulence() const
                      "dispersion needs the k and epsilon of the CFD solution");
     const std::vector<double> &v = a == 0 ? tke : eps;
     for (long p = 0; p < (long) v.size(); p++) {
-      const bool fluid = !has_mask || msk[p] >= 0.5;
+      const bool fluid = !has_mask || rec[(size_t) REC * p + RMASK] >= 0.5;
       const bool bad = v[p] < 0.0 || (a == 1 && fluid && !(v[p] > 0.0));
       if (bad) {
         const long i = p % n[0], j = (p / n[0]) % n[1], kk = p / n[0] / n[1];
@@ -301,42 +325,59 @@ void FieldGrid::bounds(double lo[3], double hi[3]) const
 
 bool FieldGrid::sample(const double x[3], FieldSample &s) const
 {
-  int c[3];
+  long base = 0;
   double t[3];
   for (int d = 0; d < 3; d++) {
     const double q = (x[d] - origin[d]) / spacing[d];
     if (!(q >= -1e-9 && q <= (n[d] - 1) + 1e-9)) return false;    // also rejects NaN
-    int i = (int) std::floor(q);
+    int i = (int) q;    // floor: q > -1 here, and a negative q is clamped to cell 0 below
     if (i < 0) i = 0;
     if (i > n[d] - 2) i = n[d] - 2;
-    c[d] = i;
     t[d] = q - i;
+    base += i * (d == 0 ? 1L : d == 1 ? (long) n[0] : (long) n[0] * n[1]);
   }
   // trilinear weights of the 8 cell corners (seed section 2.3: linear interpolation)
   double w[8];
-  long id[8];
   for (int m = 0; m < 8; m++) {
     const int a = m & 1, b = (m >> 1) & 1, e = (m >> 2) & 1;
     w[m] = (a ? t[0] : 1.0 - t[0]) * (b ? t[1] : 1.0 - t[1]) * (e ? t[2] : 1.0 - t[2]);
-    id[m] = index(c[0] + a, c[1] + b, c[2] + e);
   }
-  for (int d = 0; d < 3; d++) s.u[d] = s.omega[d] = 0.0;
-  s.rho = s.mu = s.k = s.eps = 0.0;
-  s.mask = has_mask ? 0.0 : 1.0;
+  // one record per corner; every value summed over the corners in the same order (w0 r0 + w1
+  // r1 + ..., the order of a plain loop), two values at a time where the compiler allows
+  const double *r0 = &rec[(size_t) REC * base];
+  double acc[REC];
+#if defined(__GNUC__)
+  typedef double pair __attribute__((vector_size(16)));
+  pair sum[REC / 2];
+  for (int c = 0; c < REC / 2; c++) sum[c] = pair{0.0, 0.0};
   for (int m = 0; m < 8; m++) {
-    const long p = id[m];
-    for (int d = 0; d < 3; d++) {
-      s.u[d] += w[m] * vel[3 * p + d];
-      s.omega[d] += w[m] * omg[3 * p + d];
+    const pair wm = {w[m], w[m]};
+    const double *r = r0 + corner[m];
+    for (int c = 0; c < REC / 2; c++) {
+      pair v;
+      std::memcpy(&v, r + 2 * c, sizeof v);
+      sum[c] += wm * v;
     }
-    if (has_density) s.rho += w[m] * rho[p];
-    if (has_viscosity) s.mu += w[m] * mu[p];
-    if (has_mask) s.mask += w[m] * msk[p];
   }
+  std::memcpy(acc, sum, sizeof acc);
+#else
+  for (int c = 0; c < REC; c++) acc[c] = 0.0;
+  for (int m = 0; m < 8; m++)
+    for (int c = 0; c < REC; c++) acc[c] += w[m] * r0[corner[m] + c];
+#endif
+  for (int d = 0; d < 3; d++) {
+    s.u[d] = acc[RU + d];
+    s.omega[d] = acc[RO + d];
+  }
+  s.rho = acc[RRHO];
+  s.mu = acc[RMU];
+  s.mask = has_mask ? acc[RMASK] : 1.0;
+  s.k = s.eps = 0.0;
   if (has_k && has_epsilon)    // turbulence only when kept (dispersion): no cost otherwise
     for (int m = 0; m < 8; m++) {
-      s.k += w[m] * tke[id[m]];
-      s.eps += w[m] * eps[id[m]];
+      const long p = base + corner[m] / REC;
+      s.k += w[m] * tke[p];
+      s.eps += w[m] * eps[p];
     }
   return true;
 }

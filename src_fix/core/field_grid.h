@@ -31,8 +31,6 @@ class FieldGrid {
   // Read a file; throws std::runtime_error naming the file and the problem (missing file, bad
   // header, wrong array size, truncated data, NaN/Inf value, missing velocity).
   void read_vtk(const std::string &filename);
-  // Omega = curl(u)/2 by second-order finite differences (one-sided at the grid faces).
-  void derive_omega();
   // With k and epsilon kept: throws std::runtime_error naming the file when either array is
   // missing, when k < 0 anywhere, or when epsilon <= 0 at a fluid point (mask >= 0.5; epsilon
   // < 0 anywhere). The first bad grid point (i, j, k) is named.
@@ -43,9 +41,19 @@ class FieldGrid {
   bool sample(const double x[3], FieldSample &s) const;
   void bounds(double lo[3], double hi[3]) const;
   long npoints() const { return (long) n[0] * n[1] * n[2]; }
+  double bytes() const { return (double) (rec.size() + tke.size() + eps.size()) * sizeof(double); }
 
  private:
   std::vector<double> vel, rho, mu, omg, msk, tke, eps;    // vel/omg: 3 per point
+  // sample's storage: per grid point u[3], omega[3], rho, mu, mask (0 where the file has none)
+  // and a pad, so that the 8 corners of a cell are 8 records of 80 bytes; the arrays above are
+  // then freed
+  enum { RU = 0, RO = 3, RRHO = 6, RMU = 7, RMASK = 8, REC = 10 };
+  std::vector<double> rec;
+  void pack();    // the arrays into rec (end of read_vtk)
+  // Omega = curl(u)/2 by second-order finite differences (one-sided at the grid faces).
+  void derive_omega();
+  long corner[8] = {0, 0, 0, 0, 0, 0, 0, 0};    // record offsets of a cell's 8 corners
   long index(int i, int j, int k) const { return i + (long) n[0] * (j + (long) n[1] * k); }
 };
 

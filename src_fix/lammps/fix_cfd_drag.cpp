@@ -37,6 +37,7 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     total_reduced(0), warned_hi(0), warned_lo(0), state(nullptr), ncol(NCOL), drw_on(0),
     eddy(nullptr), warned_drw(0)
 {
+  for (int k = 0; k < 4; k++) range_hi[k] = range_lo[k] = 0.0;
   if (narg < 4) vf_lammps::missing_args(FLERR, "fix cfd/drag", error);
   const std::string file = arg[3];
 
@@ -289,6 +290,11 @@ void FixCfdDrag::post_force(int /*vflag*/)
 {
   fetch_fibers();
   fluid_loads(true);
+  if (update->ntimestep % WARN_EVERY == 0) warn_range();
+}
+
+void FixCfdDrag::post_run()
+{
   warn_range();
 }
 
@@ -308,19 +314,20 @@ void FixCfdDrag::warn_range()
   const bool hit[2] = {!warned_hi && all[0].v > 0.0, !warned_lo && all[1].v > -INFINITY};
   for (int side = 0; side < 2; side++) {
     if (!hit[side]) continue;
-    double info[3];
-    for (int k = 0; k < 3; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
-    MPI_Bcast(info, 3, MPI_DOUBLE, all[side].rank, world);
+    double info[4];
+    for (int k = 0; k < 4; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
+    MPI_Bcast(info, 4, MPI_DOUBLE, all[side].rank, world);
     if (comm->me == 0) {
       const vf::DragLaw &used = vf::drag_laws().entries()[(size_t) info[2]];
       error->warning(FLERR, "Fix cfd/drag: bead {} has Re_p = {:.6g} at step {}, {} the range "
                             "{:g} <= Re_p <= {:g} of drag law {}: the law is extrapolated "
-                            "(warned once)", (tagint) info[1], info[0], update->ntimestep,
+                            "(warned once)", (tagint) info[1], info[0], (bigint) info[3],
                      side == 0 ? "above" : "below", used.re_lo, used.re_hi, used.name);
     }
     if (side == 0) warned_hi = 1;
     else warned_lo = 1;
   }
+  range_hi[0] = range_lo[0] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -336,7 +343,6 @@ void FixCfdDrag::fluid_loads(bool advance)
   const double dt = update->dt;
   for (double &t : total) t = 0.0;
   total[7] = INFINITY;
-  range_hi[0] = range_lo[0] = 0.0;
 
   double drw_short[4] = {0.0, 0.0, 0.0, 0.0};    // an eddy shorter than dt: tag, T_L, time, k
   const vf::DragLaw *sphere = &vf::drag_laws().get("sphere");    // beads without a rod
@@ -454,10 +460,12 @@ void FixCfdDrag::fluid_loads(bool advance)
     if (Re > used->re_hi && Re > range_hi[0]) {
       range_hi[0] = Re; range_hi[1] = (double) atom->tag[i];
       range_hi[2] = (double) vf::drag_laws().index(*used);
+      range_hi[3] = (double) update->ntimestep;
     }
     if (Re > 0.0 && Re < used->re_lo && (range_lo[0] == 0.0 || Re < range_lo[0])) {
       range_lo[0] = Re; range_lo[1] = (double) atom->tag[i];
       range_lo[2] = (double) vf::drag_laws().index(*used);
+      range_lo[3] = (double) update->ntimestep;
     }
     vf::add3(f[i], F, f[i]);
     for (int d = 0; d < 3; d++) total[d] += F[d];
@@ -577,9 +585,5 @@ int FixCfdDrag::maxsize_restart()
 
 double FixCfdDrag::memory_usage()
 {
-  // the grid: velocity and omega (3 each), density, viscosity and mask when the file has them
-  const int per_point = 6 + grid.has_density + grid.has_viscosity + grid.has_mask +
-      grid.has_k + grid.has_epsilon;
-  return (double) atom->nmax * (ncol + (drw_on ? NEDDY : 0)) * sizeof(double) +
-      (double) grid.npoints() * per_point * sizeof(double);
+  return (double) atom->nmax * (ncol + (drw_on ? NEDDY : 0)) * sizeof(double) + grid.bytes();
 }

@@ -26,6 +26,7 @@ class FixCfdDrag : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void post_run() override;
   void post_force(int) override;
   double compute_vector(int) override;
   void grow_arrays(int) override;
@@ -66,7 +67,11 @@ class FixCfdDrag : public Fix {
   double total[8], total_all[8];  // force (3), torque (3), max Re_p, min relaxation time
   int total_reduced;
   int warned_hi, warned_lo;       // Re_p above / below the law's range already reported
-  double range_hi[3], range_lo[3];    // this step's worst bead out of range: Re_p, tag, law index
+  // the worst bead out of range since the last check (warn_range): Re_p, tag, law index, step
+  // out-of-range Re_p is reduced over the ranks (one collective) every WARN_EVERY steps, at
+  // setup and at the end of a run, not every step
+  static constexpr int WARN_EVERY = 1000;
+  double range_hi[4], range_lo[4];
   double **state;                 // per-atom output: local gas state and Re_p
   int ncol;                       // NCOL, or NCOL_DRW with dispersion
   int drw_on;                     // keyword dispersion drw

@@ -42,6 +42,7 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     length_user(-1.0), outside(vf::Outside::ERROR), total_reduced(0), warned_hi(0),
     warned_lo(0), state(NULL)
 {
+  for (int k = 0; k < 4; k++) range_hi[k] = range_lo[k] = 0.0;
   auto fail = [&](const std::string &m) { vf_liggghts::all(lmp, FLERR, m); };
   if (narg < 4) fail("Illegal fix cfd/drag command: missing argument(s)");
   const std::string file = arg[3];
@@ -211,6 +212,11 @@ void FixCfdDrag::post_force(int /*vflag*/)
 {
   fetch_fibers();
   fluid_loads();
+  if (update->ntimestep % WARN_EVERY == 0) warn_range();
+}
+
+void FixCfdDrag::post_run()
+{
   warn_range();
 }
 
@@ -225,13 +231,13 @@ void FixCfdDrag::warn_range()
   const bool hit[2] = {!warned_hi && all[0].v > 0.0, !warned_lo && all[1].v > -INFINITY};
   for (int side = 0; side < 2; side++) {
     if (!hit[side]) continue;
-    double info[3];
-    for (int k = 0; k < 3; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
-    MPI_Bcast(info, 3, MPI_DOUBLE, all[side].rank, world);
+    double info[4];
+    for (int k = 0; k < 4; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
+    MPI_Bcast(info, 4, MPI_DOUBLE, all[side].rank, world);
     if (comm->me == 0) {
       const vf::DragLaw &used = vf::drag_laws().entries()[(size_t) info[2]];
       const std::string msg = "Fix cfd/drag: bead " + num((int) info[1]) + " has Re_p = " +
-          num(info[0]) + " at step " + num((long long) update->ntimestep) + ", " +
+          num(info[0]) +  " at step " + num((long long) info[3]) + ", " +
           (side == 0 ? "above" : "below") + " the range " + num(used.re_lo) + " <= Re_p <= " +
           num(used.re_hi) + " of drag law " + used.name + ": the law is extrapolated (warned once)";
       error->warning(FLERR, msg.c_str());
@@ -239,6 +245,7 @@ void FixCfdDrag::warn_range()
     if (side == 0) warned_hi = 1;
     else warned_lo = 1;
   }
+  range_hi[0] = range_lo[0] = 0.0;
 }
 
 void FixCfdDrag::fluid_loads()
@@ -250,7 +257,6 @@ void FixCfdDrag::fluid_loads()
   const double dt = update->dt;
   for (double &t : total) t = 0.0;
   total[7] = INFINITY;
-  range_hi[0] = range_lo[0] = 0.0;
   const vf::DragLaw *sphere = &vf::drag_laws().get("sphere");
 
   for (int i = 0; i < atom->nlocal; i++) {
@@ -312,10 +318,12 @@ void FixCfdDrag::fluid_loads()
     if (Re > used->re_hi && Re > range_hi[0]) {
       range_hi[0] = Re; range_hi[1] = (double) atom->tag[i];
       range_hi[2] = (double) vf::drag_laws().index(*used);
+      range_hi[3] = (double) update->ntimestep;
     }
     if (Re > 0.0 && Re < used->re_lo && (range_lo[0] == 0.0 || Re < range_lo[0])) {
       range_lo[0] = Re; range_lo[1] = (double) atom->tag[i];
       range_lo[2] = (double) vf::drag_laws().index(*used);
+      range_lo[3] = (double) update->ntimestep;
     }
     vf::add3(f[i], load.F, f[i]);
     for (int d = 0; d < 3; d++) total[d] += load.F[d];
@@ -355,6 +363,5 @@ void FixCfdDrag::copy_arrays(int i, int j, int /*delflag*/)
 
 double FixCfdDrag::memory_usage()
 {
-  const int per_point = 6 + grid.has_density + grid.has_viscosity + grid.has_mask;
-  return (double) atom->nmax * NCOL * sizeof(double) + (double) grid.npoints() * per_point * sizeof(double);
+  return (double) atom->nmax * NCOL * sizeof(double) + grid.bytes();
 }

@@ -29,6 +29,7 @@ class FixCfdDrag : public Fix {
   int setmask();
   void init();
   void setup(int);
+  void post_run();
   void post_force(int);
   double compute_vector(int);
   void grow_arrays(int);
@@ -56,7 +57,10 @@ class FixCfdDrag : public Fix {
   double total[8], total_all[8];
   int total_reduced;
   int warned_hi, warned_lo;
-  double range_hi[3], range_lo[3];
+  // out-of-range Re_p is reduced over the ranks (one collective) every WARN_EVERY steps, at
+  // setup and at the end of a run, not every step
+  static constexpr int WARN_EVERY = 1000;
+  double range_hi[4], range_lo[4];    // worst bead out of range: Re_p, tag, law index, step
   double **state;
 
   void fluid_loads();
