@@ -1,5 +1,7 @@
 #include "bead_fluid.h"
 
+#include "vec3.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,8 +35,9 @@ void bead_fluid_load(const DragLaw *fiber, const TorqueLaw &torque, double rho, 
   out.tau_t = stiff > 0.0 ? m / stiff : INFINITY;
   const double krot = torque.stiffness(mu, D, out.Re);
   out.tau_r = krot > 0.0 ? 0.4 * m * r * r / krot : INFINITY;
+  // the torque (seed eq. 30) is linear in W: M = krot W, the rotational_torque of this krot
   out.M[0] = out.M[1] = out.M[2] = 0.0;
-  if (torque.acts) rotational_torque(torque, mu, D, out.Re, W, out.M);
+  if (torque.acts) scale3(krot, W, out.M);
 }
 
 }    // namespace vf

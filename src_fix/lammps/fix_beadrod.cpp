@@ -75,6 +75,7 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   speed_max = 0.0;
   guard = 0;
   axis_wanted = 0;
+  links_ready = 0;
 
   int iarg = 4;
   while (iarg < narg) {
@@ -758,6 +759,7 @@ void FixBeadRod::restore_from_restart()
 
 bool FixBeadRod::check_topology()
 {
+  links_ready = 0;    // a cut changes the partners
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
@@ -977,7 +979,9 @@ int FixBeadRod::partner(int i, int which)
                       "rod has stretched that far (an unstable run: check the time step and the "
                       "loads) or comm_modify cutoff is too small", atom->tag[i], t,
                update->ntimestep, comm->get_comm_cutoff(), comm->get_comm_cutoff() / rodmax);
-  return domain->closest_image(i, j);
+  // without periodic boundaries a bead has one copy on a rank: the closest image is j itself
+  return domain->xperiodic || domain->yperiodic || domain->zperiodic ? domain->closest_image(i, j)
+                                                                     : j;
 }
 
 /* ----------------------------------------------------------------------
@@ -991,15 +995,19 @@ int FixBeadRod::partner(int i, int which)
 void FixBeadRod::refresh_axes()
 {
   double **x = atom->x;
+  links.assign(2 * (size_t) atom->nlocal, -1);
   for (int i = 0; i < atom->nlocal; i++) {
     axis[i][0] = axis[i][1] = axis[i][2] = 0.0;
     carried[i] = 0.0;
     if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
     const int h = partner(i, PREV), j = partner(i, NEXT);
+    links[2 * i] = h;
+    links[2 * i + 1] = j;
     vf::sub3(x[j >= 0 ? j : i], x[h >= 0 ? h : i], axis[i]);
     vf::normalize3(axis[i]);
     carried[i] = 0.5 * (bead[i][LPREV] + bead[i][LNEXT]);
   }
+  links_ready = 1;
 }
 
 // dim 2: per-atom array (3 columns), dim 1: per-atom vector or global vector (dt_stable, 2)
@@ -1128,11 +1136,14 @@ void FixBeadRod::evaluate()
   const vf::FiberMaterial mat{youngs, shear, tau, scale_axial, scale_bending, scale_torsion};
   energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
 
+  // the partners found by this step's refresh_axes (pre_force), if any
+  const bool linked = links_ready && links.size() == 2 * (size_t) nlocal;
+  links_ready = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !on_fiber(i)) continue;
     const double *row = bead[i];
-    const int j = partner(i, NEXT);
-    const int h = partner(i, PREV);
+    const int j = linked ? links[2 * i + 1] : partner(i, NEXT);
+    const int h = linked ? links[2 * i] : partner(i, PREV);
     const vf::RodState si = state(i);
     vf::RodState sh{}, sj{};
     if (h >= 0) sh = state(h);

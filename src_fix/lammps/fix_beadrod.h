@@ -77,6 +77,10 @@ class FixBeadRod : public Fix {
   double strain_local, strain_all;    // largest |rod strain| of the last step: rank, all (< 0: not reduced)
   int guard;              // evaluate() checks the guards (not in the time-step probes)
   int axis_wanted;        // a fluid-load fix asked for bead_axis: refresh it every step
+  // rod partners (PREV, NEXT local indices) of the owned beads found by refresh_axes in
+  // pre_force, used once by the same step's evaluate (links_ready), -1 without a rod
+  std::vector<int> links;
+  int links_ready;
   double **axis;          // per-atom unit tangent (extract "bead_axis")
   double *carried;        // per-atom fiber length carried (extract "bead_length")
 

@@ -349,9 +349,10 @@ void FixCfdDrag::fluid_loads(bool advance)
 
   for (int i = 0; i < nlocal; i++) {
     double *row = state[i];
-    for (int k = 0; k < NCOL; k++) row[k] = 0.0;
-    if (drw_on) row[UPX] = row[UPY] = row[UPZ] = 0.0;
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit)) {
+      for (int k = 0; k < ncol; k++) row[k] = 0.0;
+      continue;
+    }
 
     vf::FieldSample s;
     bool inside = false;
@@ -363,6 +364,7 @@ void FixCfdDrag::fluid_loads(bool advance)
                  x[i][0], x[i][1], x[i][2], inside ? "in a masked (solid) cell" : "outside the domain",
                  grid.path, update->ntimestep);
     if (gas == vf::GasAt::FREE) {
+      for (int k = 0; k < ncol; k++) row[k] = 0.0;
       if (drw_on) for (int k = 0; k < NEDDY; k++) eddy[i][k] = k == EIDX ? eddy[i][k] : 0.0;
       continue;
     }
