@@ -41,7 +41,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-enum { DT_ERROR, DT_WARN, DT_AUTO };
 // force/torque slots of a bead, by which bead computed the contribution (deterministic sums)
 enum { FROM_PREV, SELF, FROM_NEXT, NSLOT };
 constexpr int NFB = 6;    // fx fy fz tx ty tz
@@ -70,7 +69,7 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   restore_mode = -1;
   announced = 0;
   checked = 0;
-  dtcheck = DT_ERROR;
+  dtcheck = vf::StepRule::ERROR;
   strain_max = 0.05;
   speed_max = 0.0;
   guard = 0;
@@ -98,9 +97,9 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
       tau = utils::numeric(FLERR, val, false, lmp);
       if (tau < 0.0) error->all(FLERR, "Fix beadrod damping time must be >= 0, got {}", val);
     } else if (key == "dtcheck") {
-      if (strcmp(val, "error") == 0) dtcheck = DT_ERROR;
-      else if (strcmp(val, "warn") == 0) dtcheck = DT_WARN;
-      else if (strcmp(val, "auto") == 0) dtcheck = DT_AUTO;
+      if (strcmp(val, "error") == 0) dtcheck = vf::StepRule::ERROR;
+      else if (strcmp(val, "warn") == 0) dtcheck = vf::StepRule::WARN;
+      else if (strcmp(val, "auto") == 0) dtcheck = vf::StepRule::AUTO;
       else error->all(FLERR, "Fix beadrod dtcheck must be error, warn or auto, got {}", val);
     } else if (key == "strain/max" || key == "speed/max") {
       double b = 0.0;
@@ -1150,93 +1149,15 @@ void FixBeadRod::evaluate()
 }
 
 /* ----------------------------------------------------------------------
-   Time-step safety (docs/fix_beadrod.md). Velocity Verlet is stable while every mode of the
-   mass-scaled stiffness A = M^-1/2 K M^-1/2 (bead mass for translations, 0.4 m r^2 for
-   rotations, as fix nve/bpm/sphere integrates them) has omega^2 = lambda below the limit of the
-   step. The largest lambda is found by Lanczos iterations on A, applied as central
-   differences of the fix's own loads at the current configuration: every coupling (bending
-   offsets turning with their bead, transported torsion frames, alignment springs) is in it.
-   The step accepted is DT_SAFETY x the stable step of that lambda.
+   Time-step safety (docs/fix_beadrod.md; core stability.h): the highest mode of the
+   mass-scaled stiffness by Lanczos iterations on central differences of the fix's own loads
+   at the current configuration, so every coupling (bending offsets turning with their bead,
+   transported torsion frames, alignment springs) is in it. This glue supplies the beads, the
+   reductions over ranks and the load evaluation.
 ------------------------------------------------------------------------- */
 
-namespace {
-constexpr double DT_SAFETY = 0.9;    // accepted step / stable step of the largest eigenvalue
-constexpr int LANCZOS_STEPS = 60;    // iterations (the top Ritz value converges from below)
-constexpr double PROBE = 1.0e-6;     // finite-difference displacement / shortest rod
-const char *const TERM[4] = {"axial", "bending", "torsion", "bead alignment"};
-
-// deterministic start vector component of a bead and degree of freedom (rank independent)
-double start_component(tagint tag, int k)
-{
-  uint64_t z = (uint64_t) tag * 6u + (uint64_t) k + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return (double) (z >> 11) / 4503599627370496.0 - 1.0;    // [-1, 1)
-}
-}    // namespace
-
-// y = A z and, per energy term, p = z^T A_term z (second differences of the energies; e0 the
-// energies at the unperturbed state). z, y: 6 values (translation, rotation) per bead of dofs.
-void FixBeadRod::probe(const std::vector<int> &dofs, const double *z, double *y, double p[4],
-                       const double e0[4])
-{
-  double **x = atom->x, **quat = this->quat();
-  const double *mass = atom->rmass, *radius = atom->radius;
-  const int n = (int) dofs.size();
-  std::vector<double> sm(n), sj(n), x0(3 * n), q0(4 * n), fpm(12 * n);
-  double big = 0.0, bigall = 0.0;
-  for (int a = 0; a < n; a++) {
-    const int i = dofs[a];
-    sm[a] = std::sqrt(mass[i]);
-    sj[a] = std::sqrt(0.4 * mass[i]) * radius[i];
-    for (int k = 0; k < 3; k++) {
-      big = std::max(big, std::fabs(z[6 * a + k]) / sm[a]);
-      big = std::max(big, std::fabs(z[6 * a + 3 + k]) * radius[i] / sj[a]);
-    }
-  }
-  MPI_Allreduce(&big, &bigall, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (!(bigall > 0.0)) {
-    for (int k = 0; k < 6 * n; k++) y[k] = 0.0;
-    for (int t = 0; t < 4; t++) p[t] = 0.0;
-    return;
-  }
-  const double c = PROBE * rodmin / bigall;
-  for (int a = 0; a < n; a++) {
-    for (int k = 0; k < 3; k++) x0[3 * a + k] = x[dofs[a]][k];
-    for (int k = 0; k < 4; k++) q0[4 * a + k] = quat[dofs[a]][k];
-  }
-  double e[2][4];
-  for (int side = 0; side < 2; side++) {
-    const double sgn = side == 0 ? c : -c;
-    for (int a = 0; a < n; a++) {
-      const int i = dofs[a];
-      double th[3];
-      for (int k = 0; k < 3; k++) {
-        x[i][k] = x0[3 * a + k] + sgn * z[6 * a + k] / sm[a];
-        th[k] = sgn * z[6 * a + 3 + k] / sj[a];
-      }
-      vf::quat_turn(th, &q0[4 * a], quat[i]);
-    }
-    comm->forward_comm();    // ghost positions
-    evaluate();
-    MPI_Allreduce(energy, e[side], 4, MPI_DOUBLE, MPI_SUM, world);
-    for (int a = 0; a < n; a++) {
-      const double *b = fbuf[dofs[a]];
-      for (int k = 0; k < 6; k++) fpm[12 * a + 6 * side + k] = (b[k] + b[NFB + k]) + b[2 * NFB + k];
-    }
-  }
-  for (int a = 0; a < n; a++) {
-    for (int k = 0; k < 3; k++) x[dofs[a]][k] = x0[3 * a + k];
-    for (int k = 0; k < 4; k++) quat[dofs[a]][k] = q0[4 * a + k];
-    for (int k = 0; k < 6; k++)
-      y[6 * a + k] = -(fpm[12 * a + k] - fpm[12 * a + 6 + k]) / (2.0 * c) / (k < 3 ? sm[a] : sj[a]);
-  }
-  for (int t = 0; t < 4; t++) p[t] = (e[0][t] + e[1][t] - 2.0 * e0[t]) / (c * c);
-}
-
 // the highest mode with the stiffness factors sa, sb, st (left in place)
-FixBeadRod::Mode FixBeadRod::highest_mode(double sa, double sb, double st)
+vf::StiffnessMode FixBeadRod::highest_mode(double sa, double sb, double st)
 {
   scale_axial = sa;
   scale_bending = sb;
@@ -1246,73 +1167,40 @@ FixBeadRod::Mode FixBeadRod::highest_mode(double sa, double sb, double st)
   grow_buffers(atom->nlocal + atom->nghost);
 
   std::vector<int> dofs;
+  vf::StiffnessProbe probe;
+  double **q = quat();
   for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && on_fiber(i)) dofs.push_back(i);
-  const int n = 6 * (int) dofs.size();
-  int nall = 0;
-  MPI_Allreduce(&n, &nall, 1, MPI_INT, MPI_SUM, world);
-
-  double e0[4], p[4];
-  evaluate();
-  MPI_Allreduce(energy, e0, 4, MPI_DOUBLE, MPI_SUM, world);
-  std::vector<double> start(n), ritz, y(n);
-  for (int a = 0; a < (int) dofs.size(); a++)
-    for (int k = 0; k < 6; k++) start[6 * a + k] = start_component(atom->tag[dofs[a]], k);
-  auto apply = [&](const double *z, double *out) { probe(dofs, z, out, p, e0); };
-  auto dot = [&](const double *u, const double *v) {
-    double loc = 0.0, sum = 0.0;
-    for (int k = 0; k < n; k++) loc += u[k] * v[k];
-    MPI_Allreduce(&loc, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
-    return sum;
+    if ((atom->mask[i] & groupbit) && on_fiber(i)) {
+      dofs.push_back(i);
+      probe.tag.push_back(atom->tag[i]);
+      probe.x.push_back(atom->x[i]);
+      probe.quat.push_back(q[i]);
+      probe.mass.push_back(atom->rmass[i]);
+      probe.radius.push_back(atom->radius[i]);
+    }
+  probe.rodmin = rodmin;
+  probe.sum = [&](double *v, int n) {
+    const std::vector<double> in(v, v + n);
+    MPI_Allreduce(in.data(), v, n, MPI_DOUBLE, MPI_SUM, world);
   };
-  Mode m;
-  m.lambda = vf::lanczos_max(n, apply, dot, start, std::min(LANCZOS_STEPS, nall), ritz);
-  probe(dofs, ritz.data(), y.data(), p, e0);
-  double rot = 0.0;
-  for (int a = 0; a < (int) dofs.size(); a++)
-    for (int k = 3; k < 6; k++) rot += ritz[6 * a + k] * ritz[6 * a + k];
-  m.rotation = 0.0;
-  MPI_Allreduce(&rot, &m.rotation, 1, MPI_DOUBLE, MPI_SUM, world);
-  double ptot = 0.0;
-  for (int t = 0; t < 4; t++) ptot += std::max(p[t], 0.0);
-  for (int t = 0; t < 4; t++) m.share[t] = ptot > 0.0 ? std::max(p[t], 0.0) / ptot : 0.0;
-
+  probe.max = [&](double v) {
+    double out = 0.0;
+    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, world);
+    return out;
+  };
+  probe.evaluate = [&](double *load, double e[4]) {
+    comm->forward_comm();    // ghost positions
+    evaluate();
+    MPI_Allreduce(energy, e, 4, MPI_DOUBLE, MPI_SUM, world);
+    for (size_t a = 0; a < dofs.size(); a++) {
+      const double *b = fbuf[dofs[a]];
+      for (int k = 0; k < 6; k++) load[6 * a + k] = (b[k] + b[NFB + k]) + b[2 * NFB + k];
+    }
+  };
+  const vf::StiffnessMode m = vf::highest_mode(probe);
   comm->forward_comm();    // restore the ghost positions
   tau = tau_run;
   return m;
-}
-
-// dtcheck auto: the largest factor s <= 1 on a knob (0: axial, 1: torsion and alignment,
-// 2: both) that brings the highest lambda to lambda_ok. lambda(s) is convex and increasing, so
-// Newton steps from s = 1, with the slope from the mode's energy shares, approach from above.
-double FixBeadRod::soften(int knob, double sa, double sb, double st, double lambda_ok)
-{
-  const double aim = 0.97 * lambda_ok;
-  double s = 1.0;
-  for (int it = 0; it < 40; it++) {
-    const Mode m = highest_mode(knob != 1 ? s * sa : sa, sb, knob != 0 ? s * st : st);
-    if (m.lambda <= lambda_ok) {
-      const double p10 = std::pow(10.0, std::floor(std::log10(s)) - 3);
-      return std::floor(s / p10) * p10;    // 4 digits, rounded down: rank independent
-    }
-    const double share = (knob != 1 ? m.share[0] : 0.0) +
-        (knob != 0 ? m.share[2] + m.share[3] : 0.0);
-    const double slope = share * m.lambda / s;
-    double next = slope > 0.0 ? s - (m.lambda - aim) / slope : 0.5 * s;
-    next = std::min(std::max(next, 0.01 * s), 0.95 * s);
-    s = next;
-  }
-  error->all(FLERR, "Fix beadrod dtcheck auto could not find stiffness factors for timestep {} s",
-             update->dt);
-  return s;
-}
-
-std::string FixBeadRod::mode_name(const Mode &m) const
-{
-  int top = 0;
-  for (int t = 1; t < 4; t++)
-    if (m.share[t] > m.share[top]) top = t;
-  return fmt::format("{} mode", TERM[top]);
 }
 
 void FixBeadRod::check_timestep()
@@ -1320,75 +1208,26 @@ void FixBeadRod::check_timestep()
   const double dt = update->dt;
   const double key[8] = {dt, tau, scale_user[0], scale_user[1], scale_user[2], (double) dtcheck,
                          (double) atom->natoms, (double) atom->nbonds};
-  const bool same = checked && std::equal(key, key + 8, checked_key);
-  if (!same) {
-    // every run starts from the user's factors: dtcheck auto adapts them to this run's step
-    const double ok = std::pow(vf::stable_omega(dt / DT_SAFETY, tau), 2);
-    auto limit = [&](double lambda) { return DT_SAFETY * vf::stable_dt(std::sqrt(lambda), tau); };
-    auto details = [&](const Mode &m) {
-      return fmt::format("its elastic energy {:.0f} % axial, {:.0f} % bending, {:.0f} % torsion, "
-                         "{:.0f} % bead alignment; {:.0f} % of its kinetic energy in bead "
-                         "rotation", 100 * m.share[0], 100 * m.share[1], 100 * m.share[2],
-                         100 * m.share[3], 100 * m.rotation);
-    };
-    double sa = scale_user[0], sb = scale_user[1], st = scale_user[2];
-    const Mode bend = highest_mode(0.0, sb, 0.0);
-    Mode full = highest_mode(sa, sb, st);
-    if (dtcheck == DT_AUTO && full.lambda > ok) {
-      if (bend.lambda > ok)
-        error->all(FLERR, "Fix beadrod timestep {} s exceeds the largest stable step of the "
-                          "bending mode, {:.6g} s ({}), which dtcheck auto does not soften; use "
-                          "timestep <= {:.6g}, fewer and longer rods, or scale/bending (which "
-                          "changes the bending statics)", dt, limit(bend.lambda), details(bend),
-                   limit(bend.lambda));
-      if (highest_mode(0.0, sb, st).lambda > ok) {
-        st *= soften(1, 0.0, sb, st, ok);
-        if (comm->me == 0)
-          utils::logmesg(lmp, "fix beadrod: dtcheck auto scales the torsion and bead alignment "
-                              "stiffness by {:.6g} for timestep {} s\n", st / scale_user[2], dt);
-      }
-      if (highest_mode(sa, sb, 0.0).lambda > ok) {
-        sa *= soften(0, sa, sb, 0.0, ok);
-        if (comm->me == 0)
-          utils::logmesg(lmp, "fix beadrod: dtcheck auto scales the axial stiffness by {:.6g} "
-                              "for timestep {} s\n", sa / scale_user[0], dt);
-      }
-      if (highest_mode(sa, sb, st).lambda > ok) {
-        const double c = soften(2, sa, sb, st, ok);
-        sa *= c;
-        st *= c;
-        if (comm->me == 0)
-          utils::logmesg(lmp, "fix beadrod: dtcheck auto scales both further by {:.6g} (coupled "
-                              "axial and rotation modes)\n", c);
-      }
-      full = highest_mode(sa, sb, st);
-    }
-    scale_axial = sa;
-    scale_bending = sb;
-    scale_torsion = st;
-    dt_stable[0] = limit(full.lambda);
-    dt_stable[1] = limit(bend.lambda);
+  if (!(checked && std::equal(key, key + 8, checked_key))) {
+    const vf::StepCheck c = vf::check_step(dt, tau, dtcheck, scale_user, [&](double sa, double sb,
+                                                                          double st) {
+      return highest_mode(sa, sb, st);
+    });
+    if (comm->me == 0)
+      for (const auto &note : c.notes) utils::logmesg(lmp, note);
+    if (!c.error.empty()) error->all(FLERR, c.error);
+    if (!c.warning.empty() && comm->me == 0) error->warning(FLERR, c.warning);
+    scale_axial = c.scale[0];
+    scale_bending = c.scale[1];
+    scale_torsion = c.scale[2];
+    dt_stable[0] = c.dt_stable[0];
+    dt_stable[1] = c.dt_stable[1];
+    limiting = c.limiting;
     std::copy(key, key + 8, checked_key);
     checked = 1;
-
-    if (dt > dt_stable[0]) {
-      std::string trade = "the scale/axial, scale/torsion or dtcheck auto trade";
-      if (full.share[1] >= 0.5) trade = "fewer and longer rods, or scale/bending (which changes "
-                                        "the bending statics)";
-      const std::string msg = fmt::format("Fix beadrod timestep {} s exceeds the largest stable "
-                                          "step of the {}, {:.6g} s ({}); use timestep <= {:.6g} "
-                                          "or {}", dt, mode_name(full), dt_stable[0],
-                                          details(full), dt_stable[0], trade);
-      if (dtcheck != DT_WARN) error->all(FLERR, msg);
-      if (comm->me == 0) error->warning(FLERR, msg);
-    }
-    limiting = mode_name(full);
   }
-  if (comm->me == 0)
-    utils::logmesg(lmp, "fix beadrod: largest stable step {:.6g} s ({}), of the bending springs "
-                        "alone {:.6g} s; timestep {} s; stiffness scales axial {:.6g} bending "
-                        "{:.6g} torsion {:.6g}\n", dt_stable[0], limiting, dt_stable[1], dt,
-                   scale_axial, scale_bending, scale_torsion);
+  const double scale[3] = {scale_axial, scale_bending, scale_torsion};
+  if (comm->me == 0) utils::logmesg(lmp, vf::step_report(dt_stable, limiting, dt, scale));
 }
 
 /* ---------------------------------------------------------------------- */

@@ -8,6 +8,7 @@
 
 #include "fix.h"
 #include "rest_state.h"
+#include "stability.h"
 
 #include <cstdint>
 #include <string>
@@ -63,7 +64,7 @@ class FixBeadRod : public Fix {
   int restore_mode;     // rest mode read from a restart file (-1: none pending)
   int announced;        // the rest state has been reported in the log
   int nfibers;
-  int dtcheck;                                       // ERROR, WARN, AUTO
+  vf::StepRule dtcheck;
   double energy[4], energy_all[4];    // axial, bending, torsion, bead alignment
   int energy_reduced;
   double dt_stable[2];    // largest accepted step, and that of the bending springs alone
@@ -86,12 +87,6 @@ class FixBeadRod : public Fix {
   double **fbuf;     // forces/torques on owned+ghost beads, one slot per computing bead
   double **frame;    // space-frame bead axis and material normal of owned+ghost beads
   int nmax_buf;
-
-  struct Mode {             // the highest mode of the mass-scaled stiffness
-    double lambda;          // its squared angular frequency
-    double share[4];        // fractions of its elastic energy: axial, bending, torsion, alignment
-    double rotation;        // fraction of its kinetic energy in bead rotation
-  };
 
   double **quat() const;
   void set_orient_identity(int i);
@@ -128,11 +123,7 @@ class FixBeadRod : public Fix {
   void check_speed();
   void check_strain(int i, int j);
   std::string likely_cause() const;
-  Mode highest_mode(double sa, double sb, double st);
-  double soften(int knob, double sa, double sb, double st, double lambda_ok);
-  void probe(const std::vector<int> &dofs, const double *z, double *y, double p[4],
-             const double e0[4]);
-  std::string mode_name(const Mode &m) const;
+  vf::StiffnessMode highest_mode(double sa, double sb, double st);
   int partner(int i, int which);
   bool on_fiber(int i) const { return bead[i][PREV] != 0.0 || bead[i][NEXT] != 0.0; }
 };

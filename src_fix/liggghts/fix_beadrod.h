@@ -12,6 +12,7 @@
 #define VF_LIGGGHTS_FIX_BEADROD_H
 
 #include "fix.h"
+#include "stability.h"
 
 #include <string>
 #include <vector>
@@ -59,13 +60,13 @@ class FixBeadRod : public Fix {
   double scale_axial, scale_bending, scale_torsion;
   int rest_straight;
   int nfibers;
-  int dtcheck;
+  vf::StepRule dtcheck;
   double energy[4], energy_all[4];
   int energy_reduced;
   double dt_stable[2];
   double rodmax, rodmin;
   bigint natoms_known, nbonds_known;
-  double checked_key[6];
+  double checked_key[8];
   int checked;
   std::string limiting;
   double strain_max, speed_max;
@@ -81,12 +82,6 @@ class FixBeadRod : public Fix {
   int nmax_buf;
   int keep_rows;    // the first setup's set_arrays pass over the group leaves the rows alone
 
-  struct Mode {
-    double lambda;
-    double share[4];
-    double rotation;
-  };
-
   void set_orient_identity(int i);
   void capture_rest_state();
   void check_topology();
@@ -98,11 +93,7 @@ class FixBeadRod : public Fix {
   void check_speed();
   void check_strain(int i, int j);
   std::string likely_cause() const;
-  Mode highest_mode(double sa, double sb, double st);
-  double soften(int knob, double sa, double sb, double st, double lambda_ok);
-  void probe(const std::vector<int> &dofs, const double *z, double *y, double p[4],
-             const double e0[4]);
-  std::string mode_name(const Mode &m) const;
+  vf::StiffnessMode highest_mode(double sa, double sb, double st);
   int partner(int i, int which);
   bool on_fiber(int i) const { return bead[i][PREV] != 0.0 || bead[i][NEXT] != 0.0; }
 };
