@@ -187,13 +187,83 @@ def test_liggghts_cfd_drag_refuses_dispersion(launcher, tmp_path, keyword):
     assert f"keyword {keyword.split()[0]}: turbulent dispersion is not available on LIGGGHTS" in proc.stdout + proc.stderr
 
 
+def _tip_script(tmp: pathlib.Path, engine: str, body: str, name: str, restart: pathlib.Path | None = None) -> pathlib.Path:
+    """The 50-rod cantilever (clamped by beads 1 and 2, a dead transverse load on the tip, no damping:
+    nothing depends on velocities, so a restart can continue it exactly) on LIGGGHTS or the PyPI build,
+    then ``body`` and the final state (write_dump to final.dump, every digit)."""
+    if engine == "liggghts":
+        head = ["units si", "atom_style hybrid molecular sphere", "boundary f f f", "atom_modify map array sort 0 0"]
+        head += [f"read_restart {restart}"] if restart else [
+            f"read_data {SCRIPTS / 'data' / 'cantilever_50.hybrid.data'}", "bond_style harmonic", "bond_coeff * 0.0 0.0"]
+        head += ["communicate single cutoff 1e-4 vel yes"]
+        nve, fmt = "nve/sphere", 'format "%d' + " %.17g" * 9 + '"'
+    else:
+        head = ["units si", "atom_style bpm/sphere", "boundary f f f", "atom_modify map array"]
+        head += [f"read_restart {restart}"] if restart else [
+            f"read_data {SCRIPTS / 'data' / 'cantilever_50.data'}", "bond_style zero", "bond_coeff *"]
+        head += ["comm_modify cutoff 1e-4"]
+        nve, fmt = "nve/bpm/sphere", "format float %.17g"
+    lines = head + ["fix br all beadrod 8e9 nu 0.0", "group clamp id 1 2", "group tip id 51", f"fix nve all {nve}",
+                    "fix clamp clamp setforce 0 0 0", "fix load tip addforce 0 1e-6 0", "timestep 6.6e-9", body,
+                    f"write_dump all custom {tmp / 'final.dump'} id x y z vx vy vz omegax omegay omegaz modify sort id {fmt}"]
+    path = tmp / f"in.{name}"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+# two cuts after 200 steps: the bond of the rod 10-11 deleted, and bead 30 deleted (with its two bonds first:
+# LIGGGHTS's delete_atoms leaves the bonds of a deleted atom, and its bond style then stops on them)
+CUT = """run 200
+group pair id 10 11
+delete_bonds pair multi remove
+group around id 29 30 31
+delete_bonds around multi remove
+group gone id 30
+delete_atoms group gone compress no
+run 300"""
+
+
 @needs_liggghts
-def test_liggghts_beadrod_stops_on_a_topology_change(launcher, tmp_path):
-    script = _cantilever_script(tmp_path, "run 0\ndelete_bonds all bond 1 remove")
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_liggghts_beadrod_cuts_fibers_as_lammps(launcher, tmp_path, nprocs):
+    """A deleted bond and a deleted bead cut the cantilever into three fibers on LIGGGHTS as on the PyPI
+    build: the same log line, and the final state of the 50 beads left agrees to 1e-8 relative. Without
+    the cuts (the uncut run) the pieces end far from it."""
+    states, logs = {}, {}
+    for engine in ("pypi", "liggghts"):
+        tmp = tmp_path / engine
+        tmp.mkdir()
+        script = _tip_script(tmp, engine, CUT, "cut")
+        run.run_script(script, nprocs=nprocs, cwd=tmp, log=str(tmp / "log.lammps"), engine=engine, timeout=600)
+        states[engine] = _final(tmp / "final.dump")
+        logs[engine] = (tmp / "log.lammps").read_text()
+        assert ("fix beadrod br: 3 rods removed (the bond of the rod between beads 10 and 11 was deleted, ...): the "
+                "fibers are cut there and keep their rest states; now 3 fibers") in logs[engine], engine
+    assert states["liggghts"].shape == (50, 10) and 30 not in states["liggghts"][:, 0]
+    assert (states["liggghts"][:, 0] == states["pypi"][:, 0]).all()
+    r = _rel(states["liggghts"][:, 1:], states["pypi"][:, 1:])
+    print(f"cut fibers, {nprocs} ranks: relative difference {r:.3g}")
+    assert r <= TOL
+    # the cuts matter: the same run without them ends elsewhere
+    tmp = tmp_path / "uncut"
+    tmp.mkdir()
+    run.run_script(_tip_script(tmp, "liggghts", "run 500", "uncut"), nprocs=nprocs, cwd=tmp, engine="liggghts",
+                   timeout=600)
+    uncut = _final(tmp / "final.dump")
+    assert _rel(np.delete(uncut, 29, axis=0)[:, 4:7], states["pypi"][:, 4:7]) > 1e-3
+
+
+@needs_liggghts
+def test_liggghts_beadrod_stops_on_a_new_bond(launcher, tmp_path):
+    """A bond between two beads of the fix's group that no rod joins stops the run (a new rod has no rest
+    state): the fix holds beads 1-25, then bead 26 joins its group, and with it the bond 25-26."""
+    script = _cantilever_script(tmp_path, "run 0\ngroup fib id 26")
+    text = script.read_text().replace("fix br all beadrod", "group fib id <> 1 25\nfix br fib beadrod")
+    script.write_text(text)
     proc = run.run_script(script, nprocs=1, cwd=tmp_path, engine="liggghts", check=False, timeout=120)
     assert proc.returncode != 0
-    assert "the atoms or bonds changed since the rest state was captured (51 atoms, 50 bonds; now 51, 0)" \
-        in proc.stdout + proc.stderr
+    assert ("Fix beadrod br: a new bond joins beads 25 and 26 since the rest state was captured, and a new rod "
+            "has no rest state") in proc.stdout + proc.stderr
 
 
 def test_liggghts_launcher_from_the_environment(tmp_path, monkeypatch):

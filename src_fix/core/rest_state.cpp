@@ -193,4 +193,42 @@ std::string rest_error_text(const RestFailure &f, const std::string &group)
   return "";
 }
 
+LinkFate link_fate(int holders)
+{
+  if (!(holders & (ROD_A | ROD_B))) return LinkFate::NEW_BOND;
+  if (!(holders & ROD_A)) return LinkFate::A_GONE;
+  if (!(holders & ROD_B)) return LinkFate::B_GONE;
+  return holders & BOND ? LinkFate::INTACT : LinkFate::BOND_DELETED;
+}
+
+// the rest rods follow from the stored rest state: with chord length c and unit chord e3 the
+// rods are dp = -d0 - lam c e3 and dn = -d0 + (1 - lam) c e3, c from |dn| = lnext
+void cut_rod(RestRow &r, bool next)
+{
+  if (r.prev != 0 && r.next != 0) {
+    const double lam = r.lprev / (r.lprev + r.lnext);
+    const double a = (1.0 - lam) * (1.0 - lam), bq = -2.0 * (1.0 - lam) * dot3(r.d0, r.e3);
+    const double cq = dot3(r.d0, r.d0) - r.lnext * r.lnext;
+    const double chord = (-bq + std::sqrt(std::max(bq * bq - 4.0 * a * cq, 0.0))) / (2.0 * a);
+    double axis[3], eta[3];
+    for (int k = 0; k < 3; k++)
+      axis[k] = next ? r.d0[k] + lam * chord * r.e3[k]             // -dp: from prev to this bead
+                     : -r.d0[k] + (1.0 - lam) * chord * r.e3[k];    // dn
+    normalize3(axis);
+    transport_normal(r.e3, axis, r.eta, eta);
+    copy3(axis, r.e3);
+    copy3(eta, r.eta);
+    r.d0[0] = r.d0[1] = r.d0[2] = 0.0;
+    if (next) {
+      r.next = 0;
+      r.lnext = r.dnext = r.phi0 = 0.0;
+    } else {
+      r.prev = 0;
+      r.lprev = r.dprev = 0.0;
+    }
+  } else {
+    r = RestRow{};
+  }
+}
+
 }    // namespace vf

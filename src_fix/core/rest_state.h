@@ -70,6 +70,25 @@ RestRow rest_row(const std::vector<RestBead> &beads, const FiberChains &chains, 
 // the failure in words, for "Fix beadrod <text>"; group: the name of the beads' group
 std::string rest_error_text(const RestFailure &f, const std::string &group);
 
+/* ----------------------------------------------------------------------
+   Topology changes. A rod between beads a < b is held by both beads (their rows) and by a
+   bond of the engine; what is left of the three says what became of it.
+------------------------------------------------------------------------- */
+
+enum LinkHolder { ROD_A = 1, ROD_B = 2, BOND = 4 };    // the rod in a's row, in b's row, a bond
+enum class LinkFate { INTACT, NEW_BOND, BOND_DELETED, A_GONE, B_GONE };
+
+// the fate of a pair from the OR of its holders (a bead that is gone holds nothing)
+LinkFate link_fate(int holders);
+
+// Removes the rod on one side (next: the rod to next, else to prev) of a bead's row. A bead
+// that had two rods becomes a fiber end: its bending offset goes, and its rest axis turns from
+// the rest chord onto its remaining rest rod, with the material normal parallel-transported
+// along (the remaining rod's rest twist is unchanged: transport from the chord onto the rod and
+// then onto itself is the direct transport). A bead that loses its only rod leaves the fibers
+// (a zero row).
+void cut_rod(RestRow &row, bool next);
+
 }    // namespace vf
 
 #endif

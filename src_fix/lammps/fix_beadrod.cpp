@@ -299,10 +299,9 @@ struct MoleculeItem {
 // a rod (seen from its bead a or b) or a bond between beads a < b, on its way to the rank of a
 struct LinkItem {
   tagint a, b;
-  int kind;    // ROD_A, ROD_B or BOND
+  int kind;    // vf::ROD_A, vf::ROD_B or vf::BOND
   int proc;    // the rank that holds it
 };
-enum { ROD_A = 1, ROD_B = 2, BOND = 4 };
 constexpr int RENDEZVOUS_ALL2ALL = 1;
 
 void store_row(const vf::RestRow &r, double *row)
@@ -320,6 +319,25 @@ void store_row(const vf::RestRow &r, double *row)
     row[F::ETAX + k] = r.eta[k];
   }
   row[F::PHI0] = r.phi0;
+}
+
+vf::RestRow load_row(const double *row)
+{
+  using F = FixBeadRod;
+  vf::RestRow r;
+  r.prev = (int64_t) row[F::PREV];
+  r.next = (int64_t) row[F::NEXT];
+  r.lprev = row[F::LPREV];
+  r.lnext = row[F::LNEXT];
+  r.dprev = row[F::DPREV];
+  r.dnext = row[F::DNEXT];
+  for (int k = 0; k < 3; k++) {
+    r.d0[k] = row[F::D0X + k];
+    r.e3[k] = row[F::E3X + k];
+    r.eta[k] = row[F::ETAX + k];
+  }
+  r.phi0 = row[F::PHI0];
+  return r;
 }
 }    // namespace
 
@@ -773,11 +791,11 @@ bool FixBeadRod::check_topology()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int side : {PREV, NEXT})
-      if (bead[i][side] != 0.0) add(tag[i], (tagint) bead[i][side], ROD_A, ROD_B);
+      if (bead[i][side] != 0.0) add(tag[i], (tagint) bead[i][side], vf::ROD_A, vf::ROD_B);
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (atom->bond_type[i][m] <= 0) continue;
       const int j = atom->map(atom->bond_atom[i][m]);
-      if (j >= 0 && (mask[j] & groupbit)) add(tag[i], atom->bond_atom[i][m], BOND, BOND);
+      if (j >= 0 && (mask[j] & groupbit)) add(tag[i], atom->bond_atom[i][m], vf::BOND, vf::BOND);
     }
   }
   rv_newbond[0] = rv_newbond[1] = rv_newbond[2] = rv_newbond[3] = 0;
@@ -852,8 +870,8 @@ int FixBeadRod::link_check(int n, char *inbuf, int &flag, int *&proclist, char *
     int kinds = 0;
     for (last = first; last < n && in[order[last]].a == a && in[order[last]].b == b; last++)
       kinds |= in[order[last]].kind;
-    const bool rod = kinds & (ROD_A | ROD_B);
-    if (!rod) {    // a bond that is no rod
+    const vf::LinkFate fate = vf::link_fate(kinds);
+    if (fate == vf::LinkFate::NEW_BOND) {
       if (fix->rv_newbond[0] == 0 || a < fix->rv_newbond[0] ||
           (a == fix->rv_newbond[0] && b < fix->rv_newbond[1])) {
         fix->rv_newbond[0] = a;
@@ -861,9 +879,9 @@ int FixBeadRod::link_check(int n, char *inbuf, int &flag, int *&proclist, char *
       }
       continue;
     }
-    if ((kinds & ROD_A) && (kinds & ROD_B) && (kinds & BOND)) continue;    // intact
+    if (fate == vf::LinkFate::INTACT) continue;
     fix->rv_ncut++;    // rods cut
-    const tagint gone = !(kinds & ROD_A) ? a : !(kinds & ROD_B) ? b : 0;    // 0: bond deleted
+    const tagint gone = fate == vf::LinkFate::A_GONE ? a : fate == vf::LinkFate::B_GONE ? b : 0;
     if (fix->rv_cut[0] == 0 || a < fix->rv_cut[0] ||
         (a == fix->rv_cut[0] && b < fix->rv_cut[1])) {
       fix->rv_cut[0] = a;
@@ -871,7 +889,7 @@ int FixBeadRod::link_check(int n, char *inbuf, int &flag, int *&proclist, char *
       fix->rv_cut[2] = gone;
     }
     for (int k = first; k < last; k++)
-      if (in[order[k]].kind != BOND) {
+      if (in[order[k]].kind != vf::BOND) {
         back.push_back({a, b, 0, in[order[k]].proc});
         dest.push_back(in[order[k]].proc);
       }
@@ -885,39 +903,12 @@ int FixBeadRod::link_check(int n, char *inbuf, int &flag, int *&proclist, char *
   return nout;
 }
 
-/* ----------------------------------------------------------------------
-   Remove the rod on one side (PREV or NEXT) of a bead. A bead that had two rods becomes a fiber
-   end: its bending triplet goes, and its rest axis turns from the rest chord onto its remaining
-   rest rod (the tangent of a fiber end), with the material normal parallel-transported along.
-   The remaining rod's rest twist is unchanged: it compares normals transported onto that rod,
-   and transport from the chord onto the rod and then onto itself is the direct transport.
-   The rest rods follow from the stored rest state: with chord length c and unit chord e3, the
-   rods are dp = -d0 - lam c e3 and dn = -d0 + (1 - lam) c e3 (capture_rest_state), c from
-   |dn| = LNEXT. A bead that loses its only rod leaves the fibers.
-------------------------------------------------------------------------- */
-
+// remove the rod on one side (PREV or NEXT) of a bead (core rest_state.h: vf::cut_rod)
 void FixBeadRod::cut_rod(double *row, int side)
 {
-  if (row[PREV] != 0.0 && row[NEXT] != 0.0) {
-    const double lam = row[LPREV] / (row[LPREV] + row[LNEXT]);
-    const double *e3 = &row[E3X], *d0 = &row[D0X];
-    const double a = (1.0 - lam) * (1.0 - lam), bq = -2.0 * (1.0 - lam) * vf::dot3(d0, e3);
-    const double cq = vf::dot3(d0, d0) - row[LNEXT] * row[LNEXT];
-    const double chord = (-bq + std::sqrt(std::max(bq * bq - 4.0 * a * cq, 0.0))) / (2.0 * a);
-    double axis[3], eta[3];
-    for (int k = 0; k < 3; k++)
-      axis[k] = side == NEXT ? d0[k] + lam * chord * e3[k]       // -dp: from prev to this bead
-                             : -d0[k] + (1.0 - lam) * chord * e3[k];    // dn
-    vf::normalize3(axis);
-    vf::transport_normal(e3, axis, &row[ETAX], eta);
-    vf::copy3(axis, &row[E3X]);
-    vf::copy3(eta, &row[ETAX]);
-    row[D0X] = row[D0Y] = row[D0Z] = 0.0;
-    if (side == NEXT) row[NEXT] = row[LNEXT] = row[DNEXT] = row[PHI0] = 0.0;
-    else row[PREV] = row[LPREV] = row[DPREV] = 0.0;
-  } else {
-    for (int k = 0; k < NVAL; k++) row[k] = 0.0;
-  }
+  vf::RestRow r = load_row(row);
+  vf::cut_rod(r, side == NEXT);
+  store_row(r, row);
 }
 
 /* ---------------------------------------------------------------------- */

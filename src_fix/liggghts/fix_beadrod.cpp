@@ -80,6 +80,25 @@ void store_row(const vf::RestRow &r, double *row)
   }
   row[F::PHI0] = r.phi0;
 }
+
+vf::RestRow load_row(const double *row)
+{
+  using F = FixBeadRod;
+  vf::RestRow r;
+  r.prev = (int64_t) row[F::PREV];
+  r.next = (int64_t) row[F::NEXT];
+  r.lprev = row[F::LPREV];
+  r.lnext = row[F::LNEXT];
+  r.dprev = row[F::DPREV];
+  r.dnext = row[F::DNEXT];
+  for (int k = 0; k < 3; k++) {
+    r.d0[k] = row[F::D0X + k];
+    r.e3[k] = row[F::E3X + k];
+    r.eta[k] = row[F::ETAX + k];
+  }
+  r.phi0 = row[F::PHI0];
+  return r;
+}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -316,17 +335,94 @@ void FixBeadRod::init()
   }
 }
 
-// the fibers keep the topology of their rest state: LIGGGHTS has no bond breaking or
-// creation for them, and atoms deleted from a fiber would leave rods without a partner
-void FixBeadRod::check_topology()
+/* ----------------------------------------------------------------------
+   The fibers must still be the chains whose rest state the fix holds, as on LAMMPS: a rod
+   whose partner bead is gone (deleted, lost, out of the group) or whose bond was deleted is
+   removed and the fiber is cut there (core vf::cut_rod); a new bond between beads stops the
+   run. Every rod as seen from each of its beads and every bond between two beads of the group
+   is gathered on every rank (as the rest state: LIGGGHTS has no rendezvous communication), so
+   every rank finds the same changes. Returns whether rods were removed.
+------------------------------------------------------------------------- */
+
+bool FixBeadRod::check_topology()
 {
-  if (atom->natoms == natoms_known && atom->nbonds == nbonds_known) return;
-  vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + ": the atoms or bonds changed "
-                   "since the rest state was captured (" + num((long long) natoms_known) +
-                   " atoms, " + num((long long) nbonds_known) + " bonds; now " +
-                   num((long long) atom->natoms) + ", " + num((long long) atom->nbonds) +
-                   "): on LIGGGHTS the fibers keep their topology; unfix and define the fix "
-                   "again to capture a new rest state");
+  struct Link {
+    int64_t a, b;
+    int holder;    // vf::ROD_A, vf::ROD_B or vf::BOND
+  };
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask, *tag = atom->tag;
+  std::vector<Link> mine;
+  auto add = [&](int64_t t, int64_t u, int low, int high) {
+    mine.push_back({std::min(t, u), std::max(t, u), t < u ? low : high});
+  };
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int side : {PREV, NEXT})
+      if (bead[i][side] != 0.0) add(tag[i], (int64_t) bead[i][side], vf::ROD_A, vf::ROD_B);
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j >= 0 && (mask[j] & groupbit)) add(tag[i], atom->bond_atom[i][m], vf::BOND, vf::BOND);
+    }
+  }
+  std::vector<Link> all = allgather(world, mine, nullptr);
+  std::vector<Link>().swap(mine);
+  std::sort(all.begin(), all.end(), [](const Link &x, const Link &y) {
+    return x.a < y.a || (x.a == y.a && x.b < y.b);
+  });
+  std::vector<std::pair<int64_t, int64_t>> cut;    // pairs in increasing order
+  int64_t first_gone = -1;                          // of the first cut (0: bond deleted)
+  for (size_t first = 0, last = 0; first < all.size(); first = last) {
+    int holders = 0;
+    for (last = first; last < all.size() && all[last].a == all[first].a &&
+         all[last].b == all[first].b; last++)
+      holders |= all[last].holder;
+    const vf::LinkFate fate = vf::link_fate(holders);
+    if (fate == vf::LinkFate::INTACT) continue;
+    if (fate == vf::LinkFate::NEW_BOND)
+      vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + ": a new bond joins beads " +
+                       num((long long) all[first].a) + " and " + num((long long) all[first].b) +
+                       " since the rest state was captured, and a new rod has no rest state: "
+                       "unfix the fix and define it again to capture a new one");
+    if (cut.empty())
+      first_gone = fate == vf::LinkFate::A_GONE ? all[first].a
+                 : fate == vf::LinkFate::B_GONE ? all[first].b : 0;
+    cut.emplace_back(all[first].a, all[first].b);
+  }
+  natoms_known = atom->natoms;
+  nbonds_known = atom->nbonds;
+  if (cut.empty()) return false;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int side : {PREV, NEXT}) {
+      const int64_t u = (int64_t) bead[i][side];
+      if (u == 0) continue;
+      const std::pair<int64_t, int64_t> pair(std::min<int64_t>(tag[i], u), std::max<int64_t>(tag[i], u));
+      if (std::binary_search(cut.begin(), cut.end(), pair)) {
+        vf::RestRow r = load_row(bead[i]);
+        vf::cut_rod(r, side == NEXT);
+        store_row(r, bead[i]);
+      }
+    }
+  }
+  const int64_t a = cut[0].first, b = cut[0].second;
+  const std::string what = first_gone == 0
+      ? "the bond of the rod between beads " + num((long long) a) + " and " + num((long long) b) +
+            " was deleted"
+      : "bead " + num((long long) first_gone) + ", the rod partner of bead " +
+            num((long long) (first_gone == a ? b : a)) + ", is gone (deleted, lost or removed "
+            "from group " + group->names[igroup] + ")";
+  int n = 0;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & groupbit) && bead[i][PREV] == 0.0 && bead[i][NEXT] != 0.0) n++;
+  MPI_Allreduce(&n, &nfibers, 1, MPI_INT, MPI_SUM, world);
+  vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": " + num((int) cut.size()) +
+                            " rods removed (" + what + (cut.size() > 1 ? ", ..." : "") +
+                            "): the fibers are cut there and keep their rest states; now " +
+                            num(nfibers) + " fibers\n");
+  checked = 0;    // the time-step check is redone
+  return true;
 }
 
 void FixBeadRod::setup_pre_force(int /*vflag*/)
@@ -347,9 +443,11 @@ void FixBeadRod::setup(int /*vflag*/)
   compute();
 }
 
+// atoms or bonds added or removed during a run: collective, as every rank sees the same totals
 void FixBeadRod::pre_force(int /*vflag*/)
 {
-  check_topology();
+  if (atom->natoms != natoms_known || atom->nbonds != nbonds_known)
+    if (check_topology()) check_timestep();    // fibers cut during the run
   if (axis_wanted) refresh_axes();
 }
 

@@ -2,7 +2,7 @@
    vortexfiber: fix beadrod on LIGGGHTS 3.8.0 (docs/engines.md). The same fiber as the LAMMPS
    fix (physics in src_fix/core/); this class is the LIGGGHTS glue: the rest state is gathered
    on every rank, the bead orientations are carried by the fix (the sphere atoms of LIGGGHTS
-   have no quaternion), the fibers keep their topology for the whole run.
+   have no quaternion), fibers are cut where beads or bonds go (as on LAMMPS).
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -84,7 +84,7 @@ class FixBeadRod : public Fix {
 
   void set_orient_identity(int i);
   void capture_rest_state();
-  void check_topology();
+  bool check_topology();
   void grow_buffers(int nall);
   void evaluate();
   void compute();

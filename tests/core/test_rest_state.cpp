@@ -13,7 +13,12 @@
 //  - rest straight: no bending offsets or rest twists, the rest as rest geometry;
 //  - the minimum-image callback is applied to every difference (a fiber across a periodic wall);
 //  - invalid input: each RestError with its bead(s) and text; of two, the first in the order of
-//    RestError (a zero rod of one fiber before a fold of another with lower IDs).
+//    RestError (a zero rod of one fiber before a fold of another with lower IDs);
+//  - topology changes: link_fate of every combination of holders; a fiber cut at each of its
+//    rods (cut_rod on both beads): the other rows unchanged bit for bit, each new end with its
+//    rest axis on its remaining rod, a unit normal normal to it and no bending offset (1e-12),
+//    a bead that loses its only rod a zero row; for planar fibers (normals along z on every
+//    transport path) the rows equal those of the two pieces captured anew (1e-12).
 #include "check.h"
 #include "rest_state.h"
 #include "vec3.h"
@@ -298,6 +303,78 @@ void check_failures()
   CHECK(order_fibers(outside.beads, outside.bonds, {}).failure.code == RestError::NONE);
 }
 
+void check_rows_close(const RestRow &a, const RestRow &b)
+{
+  CHECK(a.prev == b.prev && a.next == b.next);
+  for (double d : {a.lprev - b.lprev, a.lnext - b.lnext, a.dprev - b.dprev, a.dnext - b.dnext})
+    CHECK_ABS(d, 0.0, 1e-12 * 1e-4);
+  for (int k = 0; k < 3; k++) {
+    CHECK_ABS(a.d0[k], b.d0[k], 1e-12 * 1e-4);
+    CHECK_ABS(a.e3[k], b.e3[k], 1e-12);
+    CHECK_ABS(a.eta[k], b.eta[k], 1e-12);
+  }
+  CHECK_ABS(a.phi0, b.phi0, 1e-12);
+}
+
+// the new end e (identity orientations) of a cut whose remaining rod goes to bead o
+void check_new_end(const Fiber &f, const RestRow &r, int e, int o)
+{
+  double rod[3];
+  sub3(f.beads[o].x, f.beads[e].x, rod);
+  normalize3(rod);
+  if (o < e) scale3(-1.0, rod, rod);    // the axis points along the chain
+  for (int k = 0; k < 3; k++) {
+    CHECK_ABS(r.e3[k], rod[k], 1e-12);
+    CHECK(r.d0[k] == 0.0);
+  }
+  CHECK_ABS(dot3(r.e3, r.eta), 0.0, 1e-12);
+  CHECK_REL(dot3(r.eta, r.eta), 1.0, 1e-12);
+}
+
+void check_cut(const Fiber &f, bool planar)
+{
+  const std::vector<RestRow> whole = rows_of(f);
+  const int n = (int) f.beads.size();
+  for (int k = 0; k + 1 < n; k++) {    // cut the rod k | k + 1
+    std::vector<RestRow> rows = whole;
+    cut_rod(rows[k], true);
+    cut_rod(rows[k + 1], false);
+    for (int b = 0; b < n; b++)
+      if (b != k && b != k + 1) CHECK(same_bits(rows[b], whole[b]));
+    if (k == 0) CHECK(same_bits(rows[0], RestRow{}));    // a lone bead
+    else check_new_end(f, rows[k], k, k - 1);
+    if (k + 2 == n) CHECK(same_bits(rows[k + 1], RestRow{}));
+    else check_new_end(f, rows[k + 1], k + 1, k + 2);
+    CHECK(rows[k].next == 0 && rows[k].lnext == 0.0 && rows[k].phi0 == 0.0);
+    CHECK(rows[k + 1].prev == 0 && rows[k + 1].lprev == 0.0);
+    if (!planar) continue;    // normals transported along another path: another gauge
+    Fiber head, tail;
+    for (int b = 0; b < n; b++) (b <= k ? head : tail).beads.push_back(f.beads[b]);
+    for (size_t m = 0; m < f.bonds.size(); m += 2) {
+      const int64_t a = f.bonds[m], b = f.bonds[m + 1];
+      if (std::max(a, b) <= f.beads[k].tag) head.bonds.insert(head.bonds.end(), {a, b});
+      if (std::min(a, b) > f.beads[k].tag) tail.bonds.insert(tail.bonds.end(), {a, b});
+    }
+    if (k > 0) {
+      const std::vector<RestRow> fresh = rows_of(head);
+      for (int b = 0; b <= k; b++) check_rows_close(rows[b], fresh[b]);
+    }
+    if (k + 2 < n) {
+      const std::vector<RestRow> fresh = rows_of(tail);
+      for (int b = k + 1; b < n; b++) check_rows_close(rows[b], fresh[b - k - 1]);
+    }
+  }
+}
+
+void check_link_fates()
+{
+  CHECK(link_fate(ROD_A | ROD_B | BOND) == LinkFate::INTACT);
+  CHECK(link_fate(ROD_A | ROD_B) == LinkFate::BOND_DELETED);
+  CHECK(link_fate(ROD_A | BOND) == LinkFate::B_GONE && link_fate(ROD_A) == LinkFate::B_GONE);
+  CHECK(link_fate(ROD_B | BOND) == LinkFate::A_GONE && link_fate(ROD_B) == LinkFate::A_GONE);
+  CHECK(link_fate(BOND) == LinkFate::NEW_BOND);
+}
+
 }    // namespace
 
 int main()
@@ -325,5 +402,7 @@ int main()
   CHECK(rr.back().prev == 0 && rr.back().next == 80 && rr.front().next == 0 && rr.front().prev == 98);
   check_minimum_image(fibers[0]);
   check_failures();
+  for (int k = 0; k < 4; k++) check_cut(fibers[k], planar[k]);
+  check_link_fates();
   return vf_test::finish("test_rest_state");
 }
