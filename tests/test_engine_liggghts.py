@@ -266,6 +266,55 @@ def test_liggghts_beadrod_stops_on_a_new_bond(launcher, tmp_path):
             "has no rest state") in proc.stdout + proc.stderr
 
 
+def _crimped_script(tmp: pathlib.Path, data: pathlib.Path | None, body: str, dump: str, restart: pathlib.Path | None = None) -> pathlib.Path:
+    """A crimped fiber (30 rods) on LIGGGHTS, clamped by its first two beads, with an out-of-plane load on
+    its tip (bending and twist; nothing depends on velocities), then body and the final state."""
+    read = [f"read_restart {restart}"] if restart else [f"read_data {data}", "bond_style harmonic", "bond_coeff * 0.0 0.0"]
+    lines = ["units si", "atom_style hybrid molecular sphere", "boundary f f f", "atom_modify map array sort 0 0", *read,
+             "communicate single cutoff 2e-4 vel yes", "fix br all beadrod 8e9 nu 0.3", "group clamp id 1 2",
+             "group tip id 31", "fix nve all nve/sphere", "fix clamp clamp setforce 0 0 0",
+             "fix load tip addforce 0 2e-6 1e-5", "timestep 5e-9", body,
+             f"write_dump all custom {dump} id x y z vx vy vz omegax omegay omegaz modify sort id format \"%d"
+             + " %.17g" * 9 + '"']
+    path = tmp / f"in.{pathlib.Path(dump).stem}"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+@needs_liggghts
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_liggghts_restart_continues_the_run(launcher, tmp_path, nprocs):
+    """write_restart after 400 steps, read_restart in a new vortexfiber-liggghts run, 600 steps more: the
+    same final state, bit for bit, as 1000 steps in one run (the rest state and the carried orientations
+    come from the file: a fix of another ID, which captures the rest state anew from the bent fiber, ends
+    elsewhere). The continued run is not the run from the start again: 600 steps from the data file end
+    elsewhere too."""
+    from vortexfiber import fiber
+    f = fiber.crimped(1e-3, 3e-5, 2.5e-4, n_rods=30, helix=True)
+    data = fiber.write_data(tmp_path / "crimped.data", f, box=(-1e-3, 2e-3, -1.5e-3, 1.5e-3, -1.5e-3, 1.5e-3),
+                            atom_style="hybrid bond sphere")
+    restart = tmp_path / "mid.restart"
+
+    def go(script):
+        run.run_script(script, nprocs=nprocs, cwd=tmp_path, log=str(tmp_path / f"log.{script.suffix[1:]}"),
+                       engine="liggghts", timeout=600)
+
+    go(_crimped_script(tmp_path, data, "run 1000", "whole.dump"))
+    go(_crimped_script(tmp_path, data, f"run 400\nwrite_restart {restart}", "first.dump"))
+    go(_crimped_script(tmp_path, None, "run 600", "continued.dump", restart=restart))
+    go(_crimped_script(tmp_path, data, "run 600", "fresh.dump"))
+    whole, continued = _final(tmp_path / "whole.dump"), _final(tmp_path / "continued.dump")
+    assert "Resetting per-atom state of Fix br Style beadrod from restart file info" in (tmp_path / "log.continued").read_text()
+    assert np.abs(whole[:, 7:10]).max() > 1.0                 # the beads spin: orientations matter
+    assert (continued == whole).all(), _rel(continued, whole)
+    assert _rel(_final(tmp_path / "fresh.dump"), whole) > 1e-3
+    # a fix of another ID restores nothing: the rest state captured from the bent fiber changes the run
+    script = _crimped_script(tmp_path, None, "run 600", "recaptured.dump", restart=restart)
+    script.write_text(script.read_text().replace("fix br all beadrod", "fix br2 all beadrod"))
+    go(script)
+    assert _rel(_final(tmp_path / "recaptured.dump"), whole) > 1e-6
+
+
 def test_liggghts_launcher_from_the_environment(tmp_path, monkeypatch):
     monkeypatch.setenv("VORTEXFIBER_LIGGGHTS", str(tmp_path / "nowhere"))
     with pytest.raises(FileNotFoundError, match="VORTEXFIBER_LIGGGHTS=.*nowhere: no such file"):
