@@ -6,7 +6,7 @@ the ranks), the rise of rank 0's peak resident set size across the fix command (
 before and after; 0 when the capture stays below the peak of read_data) and the capture's wall
 time (largest over the ranks).
 
-    python benchmarks/bench_rest_state.py [--beads 1e4 1e5 1e6] [--nprocs 1 2]
+    python benchmarks/bench_rest_state.py [--beads 1e4 1e6] [--nprocs 1 2]
 """
 from __future__ import annotations
 
@@ -14,6 +14,8 @@ import argparse
 import pathlib
 import re
 import tempfile
+
+import numpy as np
 
 from vortexfiber import fiber, run
 
@@ -36,13 +38,36 @@ info memory out log
 
 
 def write_fibers(path: pathlib.Path, nbeads: int) -> int:
-    """Straight fibers of 106 beads along x on a square grid in y-z; returns their number."""
+    """Straight fibers of 106 beads along x on a square grid in y-z; returns their number. One fiber
+    is written by vortexfiber.fiber.write_data, the others are copies of its rows (numpy), so 1e6
+    beads take seconds."""
     nfib = max(1, round(nbeads / BEADS_PER_FIBER))
     side = int(nfib**0.5) + 1
-    proto = fiber.straight((BEADS_PER_FIBER - 1) * ROD, n_rods=BEADS_PER_FIBER - 1)
-    fibers = [proto.translated((0.0, 2e-4 * (k % side), 2e-4 * (k // side))) for k in range(nfib)]
     hi = 2e-4 * side + 1e-3
-    fiber.write_data(path, fibers, box=(-1e-3, BEADS_PER_FIBER * ROD + 1e-3, -1e-3, hi, -1e-3, hi))
+    proto = fiber.straight((BEADS_PER_FIBER - 1) * ROD, n_rods=BEADS_PER_FIBER - 1)
+    one = fiber.write_data(path, proto, box=(0.0, 1.0, 0.0, 1.0, 0.0, 1.0)).read_text().splitlines()
+    start = one.index("Atoms # bpm/sphere") + 2
+    atoms = np.array([[float(v) for v in line.split()] for line in one[start:start + BEADS_PER_FIBER]])
+    b0 = one.index("Bonds") + 2
+    bonds = np.array([[int(v) for v in line.split()] for line in one[b0:b0 + BEADS_PER_FIBER - 1]])
+    k = np.arange(nfib)
+    rows = np.tile(atoms, (nfib, 1))                             # id mol type diameter density x y z
+    rows[:, 0] += np.repeat(k * BEADS_PER_FIBER, BEADS_PER_FIBER)
+    rows[:, 1] = np.repeat(k + 1, BEADS_PER_FIBER)
+    rows[:, 6] += np.repeat(2e-4 * (k % side), BEADS_PER_FIBER)
+    rows[:, 7] += np.repeat(2e-4 * (k // side), BEADS_PER_FIBER)
+    links = np.tile(bonds, (nfib, 1))                            # id type atom1 atom2
+    shift = np.repeat(k * BEADS_PER_FIBER, BEADS_PER_FIBER - 1)
+    links[:, 0] = np.arange(1, len(links) + 1)
+    links[:, 2] += shift
+    links[:, 3] += shift
+    with open(path, "w") as out:
+        out.write(f"LAMMPS data file: {nfib} straight fibers (atom_style bpm/sphere)\n\n{len(rows)} atoms\n"
+                  f"{len(links)} bonds\n1 atom types\n1 bond types\n\n-1e-3 {BEADS_PER_FIBER * ROD + 1e-3} xlo xhi\n"
+                  f"-1e-3 {hi} ylo yhi\n-1e-3 {hi} zlo zhi\n\nAtoms # bpm/sphere\n\n")
+        np.savetxt(out, rows, fmt=["%d", "%d", "%d", "%.17g", "%.17g", "%.17g", "%.17g", "%.17g"])
+        out.write("\nBonds\n\n")
+        np.savetxt(out, links, fmt="%d")
     return nfib
 
 
@@ -62,7 +87,7 @@ def measure(tmp: pathlib.Path, data: pathlib.Path, nprocs: int, gathered: bool) 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--beads", type=float, nargs="+", default=[1e4, 1e5])
+    ap.add_argument("--beads", type=float, nargs="+", default=[1e4, 1e6])
     ap.add_argument("--nprocs", type=int, nargs="+", default=[1, 2])
     args = ap.parse_args()
     print("| beads | fibers | ranks | capture | buffers per rank (MB) | rank-0 peak RSS rise (MB) | time (s) |")
