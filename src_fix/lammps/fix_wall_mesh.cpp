@@ -47,7 +47,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int MAXBOUNCE = 32;    // impacts of one bead within one step before it is stopped
 constexpr int NGLOBAL = 2;       // restart_global header: number of walls, number of triangles
 
 bool is_stl(const std::string &s)
@@ -65,7 +64,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(vf::WallContact::IMPULSE), vymode(VY_SPHERE), startcheck(1),
     scale(1.0), core(0.5), estar(0.0), vy_sphere(0.0), rmax(0.0), index_built(0), rods(1),
     rods_active(0), warned_core(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
-    legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), skin(0.0), nmax_c(0),
+    legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), nmax_c(0),
     usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr),
     wall_time(0.0), nmax_f(0), fsave(nullptr)
 {
@@ -198,6 +197,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
                       "use atom_style sphere or bpm/sphere");
 
   // every rank reads every file, so a bad file stops all ranks with the same message
+  std::vector<vf::Triangle> tri;
   for (size_t w = 0; w < files.size(); w++) {
     try {
       auto t = vf::read_stl(files[w], scale, (int) w);
@@ -211,19 +211,10 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  rodedge = vf::rod_edges(tri);
-  rodbox.assign(6 * tri.size(), 0.0);
-  for (size_t t = 0; t < tri.size(); t++) {
-    if (!rodedge[3 * t] && !rodedge[3 * t + 1] && !rodedge[3 * t + 2]) {
-      rodbox[6 * t] = 1.0;    // empty box: lo > hi
-      rodbox[6 * t + 3] = -1.0;
-      continue;
-    }
-    for (int c = 0; c < 3; c++) {
-      rodbox[6 * t + c] = std::min({tri[t].v[0][c], tri[t].v[1][c], tri[t].v[2][c]});
-      rodbox[6 * t + 3 + c] = std::max({tri[t].v[0][c], tri[t].v[1][c], tri[t].v[2][c]});
-    }
-  }
+  walls.set_mesh(std::move(tri));
+  walls.rfac = hertz() ? core : 1.0;
+  walls.friction = mat.friction;
+  walls.usecache = usecache != 0;
 
   estar = vf::equivalent_modulus(mat);
   vy_sphere = vf::yield_velocity_sphere(mat.yield, estar, mat.rho);
@@ -321,11 +312,11 @@ void FixWallMesh::build_index()
   MPI_Allreduce(&r, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (rmax <= 0.0) error->all(FLERR, "Fix wall/mesh: the beads of group {} have no radius",
                               group->names[igroup]);
-  index.build(tri, 2.0 * rmax);
+  walls.build_index(rmax);
   index_built = 1;
   if (comm->me == 0)
-    utils::logmesg(lmp, "fix wall/mesh: {} triangles in {} bins of {:.4g} m\n", tri.size(),
-                   index.nbins(), index.bin_size());
+    utils::logmesg(lmp, "fix wall/mesh: {} triangles in {} bins of {:.4g} m\n",
+                   walls.triangles().size(), walls.index().nbins(), walls.index().bin_size());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -337,31 +328,6 @@ double FixWallMesh::yield_velocity(int i) const
 }
 
 /* ----------------------------------------------------------------------
-   nearest triangle within `range` of p: returns its distance (or -1), index k, point c
-------------------------------------------------------------------------- */
-
-double FixWallMesh::nearest(const double p[3], double range, int &k, double c[3], int &feature)
-{
-  const double lo[3] = {p[0] - range, p[1] - range, p[2] - range};
-  const double hi[3] = {p[0] + range, p[1] + range, p[2] + range};
-  index.query(lo, hi, cand);
-  double best = -1.0;
-  k = -1;
-  for (int t : cand) {
-    double q[3];
-    int f;
-    const double d2 = vf::closest_point(tri[t], p, q, f);
-    if (d2 <= range * range && (best < 0.0 || d2 < best)) {
-      best = d2;
-      k = t;
-      feature = f;
-      vf::copy3(q, c);
-    }
-  }
-  return best < 0.0 ? -1.0 : std::sqrt(best);
-}
-
-/* ----------------------------------------------------------------------
    refuse beads that overlap a wall or sit behind it (normals point into the fluid)
 ------------------------------------------------------------------------- */
 
@@ -369,41 +335,18 @@ void FixWallMesh::check_start()
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal;
-  // mesh extent: the search for the nearest triangle widens up to it
-  double lo[3], hi[3], ext[3];
-  vf::bounding_box(tri, lo, hi);
-  vf::sub3(hi, lo, ext);
-  const double diag = vf::len3(ext);
   double bad = 1e300, info[6] = {0, 0, 0, 0, 0, 0};    // x y z distance radius kind
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     if (vimpact[i] > 0.0) continue;    // in a hertz contact (a later run, or a restart)
-    int k, feat;
-    double c[3], d = -1.0;
-    for (double range = std::max(2.0 * rmax, index.bin_size()); d < 0.0 && range < 4.0 * diag;
-         range *= 2.0)
-      d = nearest(x[i], range, k, c, feat);
-    if (d < 0.0) continue;
     const double R = atom->radius[i];
-    int kind = 0;
-    if (d < R * (1.0 - 1e-9)) kind = 1;
-    else {
-      // side: face normal, or the mean normal of all equally near triangles at an edge/vertex
-      double nsum[3] = {0, 0, 0};
-      for (int t : cand) {
-        double q[3];
-        int f;
-        const double d2 = vf::closest_point(tri[t], x[i], q, f);
-        if (std::sqrt(d2) <= d * (1.0 + 1e-9) + 1e-15) vf::axpy3(1.0, tri[t].n, nsum);
-      }
-      double g[3];
-      vf::sub3(x[i], c, g);
-      if (vf::dot3(g, nsum) < 0.0) kind = 2;
-    }
+    double d;
+    int k;
+    const int kind = walls.start_state(x[i], R, rmax, d, k);
     if (kind && (double) atom->tag[i] < bad) {
       bad = (double) atom->tag[i];
       info[0] = x[i][0]; info[1] = x[i][1]; info[2] = x[i][2];
-      info[3] = d; info[4] = R; info[5] = kind + 10.0 * tri[k].wall;
+      info[3] = d; info[4] = R; info[5] = kind + 10.0 * walls.triangles()[k].wall;
     }
   }
   double badall;
@@ -445,23 +388,12 @@ void FixWallMesh::check_rods_start()
       j = domain->closest_image(i, j);
       if (!(atom->mask[j] & groupbit)) continue;
       const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
-      double lo[3], hi[3];
-      for (int c = 0; c < 3; c++) {
-        lo[c] = std::min(x[i][c], x[j][c]) - R;
-        hi[c] = std::max(x[i][c], x[j][c]) + R;
+      double d;
+      int t;
+      if (walls.rod_starts_across(x[i], x[j], R, d, t) && (double) tag[i] < bad) {
+        bad = (double) tag[i];
+        info[0] = (double) tj; info[1] = d; info[2] = R; info[3] = walls.triangles()[t].wall;
       }
-      index.query(lo, hi, cand);
-      for (int t : cand)
-        for (int e = 0; e < 3; e++) {
-          if (!rodedge[3 * t + e]) continue;
-          double u, w;
-          const double d =
-              std::sqrt(vf::segment_segment(x[i], x[j], tri[t].v[e], tri[t].v[(e + 1) % 3], u, w));
-          if (d < 0.99 * R && u > 1e-6 && u < 1.0 - 1e-6 && (double) tag[i] < bad) {
-            bad = (double) tag[i];
-            info[0] = (double) tj; info[1] = d; info[2] = R; info[3] = tri[t].wall;
-          }
-        }
     }
   }
   double badall;
@@ -485,7 +417,7 @@ void FixWallMesh::setup(int /*vflag*/)
   if (!index_built) build_index();
   // search cache: the bead diameter as skin (lists rebuilt every ~100 steps at 6.5 m/s in the
   // nozzle scene); emptied, as the group's beads or their bonds may have changed between runs
-  skin = 2.0 * rmax;
+  walls.skin = 2.0 * rmax;
   for (int i = 0; i < atom->nlocal; i++) clear_caches(i);
   // moving walls: the checks and the contact forces in the wall's current pose
   const bool frame = motion.moving() && (startcheck || hertz());
@@ -518,30 +450,20 @@ void FixWallMesh::post_integrate()
   if (rods_active)
     for (int i = 0; i < nlocal; i++) rodmoved[i] = 0.0;
 
-  const double rfac = hertz() ? core : 1.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     double p0[3], d[3];
     vf::scale3(dt, v[i], d);
     vf::sub3(x[i], d, p0);    // start of the step: nve/sphere moved the bead by dt v
-    // fast path (bead_candidates without a candidate): the nearest triangle of the bead's
-    // list is out of reach of the whole step
-    if (ccount[i] >= 0) {
-      double a[3], b[3];
-      vf::sub3(p0, cref[i], a);
-      vf::sub3(x[i], cref[i], b);
-      const double r2 = std::max(vf::dot3(a, a), vf::dot3(b, b));
-      const double reach = (atom->radius[i] * rfac + std::sqrt(r2)) * (1.0 + 1e-9);
-      if (r2 <= skin * skin && vf::dot3(d, d) <= skin * skin &&
-          (ccount[i] == 0 || cdist[i][0] > reach)) {
-        vf::add3(p0, d, x[i]);    // as sweep_bead: the end of the free step from p0
-        travel[i] += std::sqrt(vf::dot3(d, d));
-        if (rods_active) {
-          vf::copy3(p0, xleg[i]);
-          legtau[i] = 1.0;
-        }
-        continue;
+    // fast path: the nearest triangle of the bead's list is out of reach of the whole step
+    if (walls.step_is_free(bead_cache(i), p0, x[i], d, atom->radius[i])) {
+      vf::add3(p0, d, x[i]);    // as the sweep: the end of the free step from p0
+      travel[i] += std::sqrt(vf::dot3(d, d));
+      if (rods_active) {
+        vf::copy3(p0, xleg[i]);
+        legtau[i] = 1.0;
       }
+      continue;
     }
     sweep_bead(i, p0, 1.0);
   }
@@ -568,135 +490,15 @@ void FixWallMesh::grow_rod_buffers()
 }
 
 /* ----------------------------------------------------------------------
-   candidate triangles (into cand) for the sweep of bead i from p0 over d with radius R: a
-   superset of the triangles the sphere can touch. The bead's list holds the triangles within
-   radius + skin of its reference position x_r, with their distances d_t from it; every point of
-   the path lies within r = max(|p0 - x_r|, |p0 + d - x_r|) of x_r, so a triangle with
-   d_t > R + r cannot be touched. The list is rebuilt at p0 when r passes the skin (as a
-   neighbour list); a step longer than the skin, or a bead with more than KMAX triangles in
-   reach, uses the grid index directly.
-------------------------------------------------------------------------- */
-
-void FixWallMesh::bead_candidates(int i, const double p0[3], const double d[3], double R)
-{
-  double p1[3];
-  vf::add3(p0, d, p1);
-  const double dlen = vf::len3(d);
-  auto from_list = [&](double r) {
-    const double reach = (R + r) * (1.0 + 1e-9);
-    cand.clear();
-    for (int k = 0; k < ccount[i] && cdist[i][k] <= reach; k++) cand.push_back(clist[i][k]);
-  };
-  if (usecache && dlen <= skin) {
-    if (ccount[i] != -1) {
-      double a[3], b[3];
-      vf::sub3(p0, cref[i], a);
-      vf::sub3(p1, cref[i], b);
-      const double r = std::sqrt(std::max(vf::dot3(a, a), vf::dot3(b, b)));
-      if (r > skin) ccount[i] = -1;    // moved out of the list's reach: rebuild
-      else if (ccount[i] >= 0) return from_list(r);
-    }
-    if (ccount[i] == -1) {
-      // rebuild at p0: all triangles within radius + skin, nearest first
-      vf::copy3(p0, cref[i]);
-      const double rl = (atom->radius[i] + skin) * (1.0 + 1e-8);
-      const double lo[3] = {p0[0] - rl, p0[1] - rl, p0[2] - rl};
-      const double hi[3] = {p0[0] + rl, p0[1] + rl, p0[2] + rl};
-      index.query(lo, hi, cand);
-      int n = 0;
-      for (int t : cand) {
-        double q[3];
-        int f;
-        const double dd = std::sqrt(vf::closest_point(tri[t], p0, q, f));
-        if (dd > rl) continue;
-        if (n == KMAX) {    // too many: the grid index until the bead has moved the skin
-          n = -2;
-          break;
-        }
-        int k = n++;
-        for (; k > 0 && cdist[i][k - 1] > dd; k--) {
-          cdist[i][k] = cdist[i][k - 1];
-          clist[i][k] = clist[i][k - 1];
-        }
-        cdist[i][k] = dd;
-        clist[i][k] = t;
-      }
-      ccount[i] = n;
-      if (n >= 0) return from_list(dlen);
-    }
-  }
-  double lo[3], hi[3];
-  for (int c = 0; c < 3; c++) {
-    lo[c] = std::min(p0[c], p1[c]) - R;
-    hi[c] = std::max(p0[c], p1[c]) + R;
-  }
-  index.query(lo, hi, cand);
-}
-
-/* ----------------------------------------------------------------------
    true if the rod of bond slot m of bead i (to bead j, radius R) cannot touch a rod edge in
-   this step. The rod's axis stays in the hull of its beads' legs, so within h (the largest
-   distance of the four leg ends from the rod's reference point c) of c; the cached clearance
-   is a lower bound of the distance from c to every rod edge. The margin keeps every case in
-   which sweep_capsule_edge could report a touch (gap below its tolerance, or 200 advances of
-   less than 1/150 of the step) on the full test, so skipping changes no result.
+   this step (vf::WallSweep::rod_far, with the rod's cached clearance)
 ------------------------------------------------------------------------- */
 
 bool FixWallMesh::rod_far(int i, int m, int j, double R)
 {
   if (!usecache || m >= RCSLOTS) return false;
-  double *rc = &rodclear[i][m * NRC];
-  const double *pt[4] = {xleg[i], atom->x[i], xleg[j], atom->x[j]};
-  double da[3], db[3];
-  vf::sub3(pt[1], pt[0], da);
-  vf::sub3(pt[3], pt[2], db);
-  const double v2 = std::max(vf::dot3(da, da), vf::dot3(db, db));    // largest leg, squared
-  auto spread = [&](const double c[3]) {
-    double h2 = 0.0;
-    for (auto p : pt) {
-      double g[3];
-      vf::sub3(p, c, g);
-      h2 = std::max(h2, vf::dot3(g, g));
-    }
-    return std::sqrt(h2);
-  };
-  const double tj = (double) atom->tag[j];
-  if (rc[RCTAG] == tj) {
-    // no point of either bead's path has moved farther from c than its path length since the
-    // reference (travel), so the axis stays within RHALF + grow of c
-    const double grow = std::max(travel[i] - rc[RTI], travel[j] - rc[RTJ]);
-    if (grow >= 0.0) {
-      // far: the gap left, clear - RHALF - grow - R, exceeds both margins (without a sqrt)
-      const double slack = rc[RCLEAR] * (1.0 - 1e-9) - rc[RHALF] - grow - R;
-      if (slack > 2e-6 * R && v2 < 22500.0 * slack * slack) return true;
-      if (grow <= skin) return false;    // near an edge, not moved enough to rebuild
-    }
-  }
-  const double gmin = std::max(2e-6 * R, std::sqrt(v2) / 150.0);
-  double c[3];
-  for (int k = 0; k < 3; k++) c[k] = 0.25 * (pt[0][k] + pt[1][k] + pt[2][k] + pt[3][k]);
-  const double h = spread(c);
-  const double S = h + R + skin;
-  const double lo[3] = {c[0] - S, c[1] - S, c[2] - S}, hi[3] = {c[0] + S, c[1] + S, c[2] + S};
-  index.query(lo, hi, cand);
-  double clear = S;    // the grid lists every triangle within S of c
-  for (int t : cand) {
-    const double *bx = &rodbox[6 * t];
-    if (bx[0] > hi[0] || bx[3] < lo[0] || bx[1] > hi[1] || bx[4] < lo[1] || bx[2] > hi[2] ||
-        bx[5] < lo[2])
-      continue;
-    for (int e = 0; e < 3; e++) {
-      if (!rodedge[3 * t + e]) continue;
-      clear = std::min(clear, std::sqrt(vf::point_segment(c, tri[t].v[e], tri[t].v[(e + 1) % 3])));
-    }
-  }
-  vf::copy3(c, rc);
-  rc[RCLEAR] = clear;
-  rc[RHALF] = h;
-  rc[RCTAG] = tj;
-  rc[RTI] = travel[i];
-  rc[RTJ] = travel[j];
-  return h + R + gmin < clear * (1.0 - 1e-9);
+  return walls.rod_far(&rodclear[i][m * NRC], xleg[i], atom->x[i], xleg[j], atom->x[j], travel[i],
+                       travel[j], (double) atom->tag[j], R);
 }
 
 /* ----------------------------------------------------------------------
@@ -706,80 +508,52 @@ bool FixWallMesh::rod_far(int i, int m, int j, double R)
 
 void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const double dt = update->dt;
-  {
-    const double R = radius[i] * (hertz() ? core : 1.0);
-    const double m = rmass[i], I = 0.4 * m * radius[i] * radius[i];
-    double d[3];
-    int nb = 0;
-    for (; nb < MAXBOUNCE && tau > 0.0; nb++) {
-      vf::scale3(dt * tau, v[i], d);
-      travel[i] += vf::len3(d);    // each leg swept (an upper bound of the path)
-      bead_candidates(i, p0, d, R);
-      double sbest = 2.0;
-      int kbest = -1;
-      for (int t : cand) {
-        double s;
-        // the first touch; of equal ones the lowest triangle (whatever the candidates' order)
-        if (vf::sweep_sphere(tri[t], p0, d, R, s) && (s < sbest || (s == sbest && t < kbest))) {
-          sbest = s;
-          kbest = t;
-        }
-      }
-      if (kbest < 0) break;
-      double pc[3], c[3], n[3];
-      vf::copy3(p0, pc);
-      vf::axpy3(sbest, d, pc);
-      int feat;
-      vf::closest_point(tri[kbest], pc, c, feat);
-      vf::sub3(pc, c, n);
-      if (vf::normalize3(n) <= 0.0) {
-        vf::copy3(tri[kbest].n, n);
-        if (vf::dot3(d, n) > 0.0) vf::scale3(-1.0, n, n);
-      }
-      // a turning wall: the impact acts on the velocity relative to the wall at the touch
-      double Rc[3][3], vkeep[3], wkeep[3], vin[3], win[3];
-      const bool turning = motion.rotating();
-      if (turning)
-        touch_velocity(i, step_t0 + dt * (1.0 - tau + sbest * tau), pc, Rc, vkeep, wkeep, vin, win);
-      const double vn = -vf::dot3(v[i], n);
-      double *tw = &tally[4 * tri[kbest].wall];
-      if (hertz() && vimpact[i] > 0.0) {
+  // per impact: the counts, the hertz contact bookkeeping and the tallied impulse
+  struct Hooks : vf::ImpactHooks {
+    FixWallMesh &fix;
+    int i;
+    Hooks(FixWallMesh &f, int bead) : fix(f), i(bead) {}
+    void touch(int t, double vn) override
+    {
+      const int wall = fix.walls.triangles()[t].wall;
+      if (fix.hertz() && fix.vimpact[i] > 0.0) {
         // the bead went through the soft shell while in a contact: counted with that contact
-        if (!warned_core) {
-          warned_core = 1;
-          error->warning(FLERR,
-                         "Fix wall/mesh: bead {} hit the hard core (radius {} R) of wall {} at "
-                         "{:.4g} m/s while in a Hertz contact (impact speed {:.4g} m/s): its "
-                         "overlap passed the soft shell (too fast an impact, or a corner, where "
-                         "only the nearest wall acts); the rebound is below e_n",
-                         (long) atom->tag[i], core, files[tri[kbest].wall], vn, vimpact[i]);
+        if (!fix.warned_core) {
+          fix.warned_core = 1;
+          fix.error->warning(FLERR,
+                             "Fix wall/mesh: bead {} hit the hard core (radius {} R) of wall {} at "
+                             "{:.4g} m/s while in a Hertz contact (impact speed {:.4g} m/s): its "
+                             "overlap passed the soft shell (too fast an impact, or a corner, where "
+                             "only the nearest wall acts); the rebound is below e_n",
+                             (long) fix.atom->tag[i], fix.core, fix.files[wall], vn, fix.vimpact[i]);
         }
-      } else {
-        if (hertz()) {
-          // the soft shell was crossed within one step: a contact starts at the hard core
-          hertz_contact_start(i, std::max(vn, 1e-30), tri[kbest].wall,
-                              " (its hard core, within one step)");
-        }
-        tw[0] += 1.0;
+        return;
       }
-      const double en = vf::restitution(vn, yield_velocity(i));
-      const vf::ImpactResult res = vf::impact(m, radius[i], I, n, v[i], omega[i], en, mat.friction);
-      if (turning) touch_done(i, Rc, vkeep, wkeep, vin, win);
-      tally_impulse(tri[kbest].wall, res.J, turning ? Rc : nullptr);
-      vf::copy3(pc, p0);
-      tau *= (1.0 - sbest);
-      if (tau <= 0.0) break;
+      // hertz: the soft shell was crossed within one step, a contact starts at the hard core
+      if (fix.hertz())
+        fix.hertz_contact_start(i, std::max(vn, 1e-30), wall, " (its hard core, within one step)");
+      fix.tally[4 * wall] += 1.0;
     }
-    if (nb == MAXBOUNCE) tau = 0.0;    // trapped in a corner: stay at the last contact
-    vf::scale3(dt * std::max(tau, 0.0), v[i], d);
-    vf::add3(p0, d, x[i]);
+    void impulse(int t, const double J[3], const double (*R)[3]) override
+    {
+      fix.tally_impulse(fix.walls.triangles()[t].wall, J, R);
+    }
+  } hooks(*this, i);
+  vf::SweepBead b{atom->x[i], atom->v[i], atom->omega[i], atom->radius[i], atom->rmass[i],
+                  &travel[i], yield_velocity(i), motion.rotating() ? fsave[i] : nullptr};
+  vf::WallStep turn;
+  if (motion.rotating()) {
+    turn.motion = &motion;
+    turn.t0 = step_t0;
+    turn.dt = update->dt;
+    for (int r = 0; r < 3; r++)
+      for (int c = 0; c < 3; c++) turn.R[r][c] = frame_R[r][c];
   }
+  vf::BeadCache bc = bead_cache(i);
+  tau = walls.sweep(b, bc, p0, tau, update->dt, motion.rotating() ? &turn : nullptr, hooks);
   if (rods_active) {
     vf::copy3(p0, xleg[i]);
-    legtau[i] = std::max(tau, 0.0);
+    legtau[i] = tau;
   }
 }
 
@@ -897,53 +671,14 @@ int FixWallMesh::rod_one(int i, int j, int m)
   const double Rb = std::min(radius[i], radius[j]);
   const double R = Rb * (hertz() ? core : 1.0);
   if (rod_far(i, m, j, R)) return 0;
+  vf::RodTouch touch;
+  if (!walls.rod_first_touch(xleg[i], x[i], xleg[j], x[j], v[i], v[j], R, touch)) return 0;
   double da[3], db[3];
   vf::sub3(x[i], xleg[i], da);
   vf::sub3(x[j], xleg[j], db);
-  double lo[3], hi[3];
-  for (int c = 0; c < 3; c++) {
-    lo[c] = std::min({xleg[i][c], xleg[j][c], x[i][c], x[j][c]}) - R;
-    hi[c] = std::max({xleg[i][c], xleg[j][c], x[i][c], x[j][c]}) + R;
-  }
-  index.query(lo, hi, cand);
-  const double tol = 1e-6 * R;
-  for (int c = 0; c < 3; c++) {
-    lo[c] -= tol;
-    hi[c] += tol;
-  }
-  double sbest = 2.0, ubest = 0.0, nbest[3] = {0, 0, 0};
-  int kbest = -1;
-  for (int t : cand) {
-    const double *bx = &rodbox[6 * t];
-    if (bx[0] > hi[0] || bx[3] < lo[0] || bx[1] > hi[1] || bx[4] < lo[1] || bx[2] > hi[2] ||
-        bx[5] < lo[2])
-      continue;    // no rod edge, or out of the rod's reach
-    for (int e = 0; e < 3; e++) {
-      if (!rodedge[3 * t + e]) continue;
-      const double *p = tri[t].v[e], *q = tri[t].v[(e + 1) % 3];
-      double s, u, w;
-      if (!vf::sweep_capsule_edge(xleg[i], xleg[j], da, db, p, q, R, tol, s, u, w)) continue;
-      if (s >= sbest) continue;
-      // a touch near a rod end is the bead's (its sweep handles it)
-      if (u <= 1e-6 || u >= 1.0 - 1e-6) continue;
-      double a[3], c[3], n[3];
-      for (int k = 0; k < 3; k++) {
-        a[k] = (1.0 - u) * (xleg[i][k] + s * da[k]) + u * (xleg[j][k] + s * db[k]);
-        c[k] = p[k] + w * (q[k] - p[k]);
-      }
-      vf::sub3(a, c, n);
-      if (vf::normalize3(n) <= 0.0) continue;    // the axis on the edge: no direction
-      double vc[3];
-      for (int k = 0; k < 3; k++) vc[k] = (1.0 - u) * v[i][k] + u * v[j][k];
-      if (vf::dot3(vc, n) >= 0.0) continue;    // separating: no impulse
-      sbest = s;
-      ubest = u;
-      vf::copy3(n, nbest);
-      kbest = t;
-    }
-  }
-  if (kbest < 0) return 0;
-  const double u = ubest, s = sbest;
+  const double u = touch.u, s = touch.s;
+  const double *nbest = touch.n;
+  const int wall = walls.triangles()[touch.tri].wall;
   const double mi = rmass[i], mj = rmass[j];
   const double Ii = 0.4 * mi * radius[i] * radius[i], Ij = 0.4 * mj * radius[j] * radius[j];
   double vi[3], vj[3], wi[3], wj[3];
@@ -968,11 +703,11 @@ int FixWallMesh::rod_one(int i, int j, int m)
                        "Fix wall/mesh: the rod {}-{} hit the hard core (radius {} R) of wall {} at "
                        "{:.4g} m/s while in a Hertz contact (impact speed {:.4g} m/s): the rebound "
                        "is below e_n",
-                       (long) atom->tag[i], (long) atom->tag[j], core, files[tri[kbest].wall], vn,
+                       (long) atom->tag[i], (long) atom->tag[j], core, files[wall], vn,
                        rs[RVIMP]);
       }
     } else {
-      rod_contact_start(i, (double) atom->tag[j], ms, Rb, std::max(vn, 1e-30), tri[kbest].wall,
+      rod_contact_start(i, (double) atom->tag[j], ms, Rb, std::max(vn, 1e-30), wall,
                         " (its hard core, within one step)");
     }
   }
@@ -994,12 +729,11 @@ int FixWallMesh::rod_one(int i, int j, int m)
     d[DTAU] += (1.0 - s) * legtau[b];
     d[DCOUNT] += 1.0;
   }
-  double *tw = &tally[4 * tri[kbest].wall];
   if (counted) {
-    tw[0] += 1.0;
+    tally[4 * wall] += 1.0;
     tally[4 * files.size()] += 1.0;
   }
-  tally_impulse(tri[kbest].wall, res.J);
+  tally_impulse(wall, res.J);
   return 1;
 }
 
@@ -1123,8 +857,9 @@ void FixWallMesh::contact_forces(int setup)
     if (setup && vimpact[i] > 0.0) {
       int k, feat;
       double c[3];
-      if (nearest(x[i], radius[i], k, c, feat) >= 0.0)
-        hertz_contact_start(i, vimpact[i], tri[k].wall, " (a contact carried into this run)");
+      if (walls.nearest(x[i], radius[i], k, c, feat) >= 0.0)
+        hertz_contact_start(i, vimpact[i], walls.triangles()[k].wall,
+                            " (a contact carried into this run)");
     }
     if (setup && vimpact[i] > 0.0 && fc[CSTEP] == step && fc[CXX] == x[i][0] &&
         fc[CXY] == x[i][1] && fc[CXZ] == x[i][2]) {
@@ -1135,37 +870,22 @@ void FixWallMesh::contact_forces(int setup)
       continue;
     }
     const double R = radius[i], m = rmass[i], I = 0.4 * m * R * R;
-    int k, feat;
-    double c[3];
-    const double dist = nearest(x[i], R, k, c, feat);
-    if (dist < 0.0 || dist >= R) {
+    int k;
+    double n[3], delta;
+    if (!walls.bead_contact(x[i], R, n, delta, k)) {
       vimpact[i] = 0.0;
       fc[CSTEP] = -1.0;
       continue;
     }
-    double n[3];
-    vf::sub3(x[i], c, n);
-    if (vf::normalize3(n) <= 0.0) vf::copy3(tri[k].n, n);
-    const double delta = R - dist;
-    const double vn = vf::dot3(v[i], n);
+    const int wall = walls.triangles()[k].wall;
     if (vimpact[i] == 0.0) {    // a new contact: its impact speed sets e_n
-      hertz_contact_start(i, std::max(-vn, 1e-30), tri[k].wall, "");
-      double *tw = &tally[4 * tri[k].wall];
-      tw[0] += 1.0;
+      hertz_contact_start(i, std::max(-vf::dot3(v[i], n), 1e-30), wall, "");
+      tally[4 * wall] += 1.0;
     }
-    const double en = vf::restitution(vimpact[i], yield_velocity(i));
-    const double kn = vf::hertz_stiffness(estar, R);
-    // never pulls: the clamped force is also the friction's normal force
-    const double Fn = vf::hertz_normal_force(kn, m, damping->alpha(en), delta, vn);
-    // Coulomb friction on the slip of the contact point, capped to stop the slip in one step
-    double rc[3], ut[3], Ft[3];
-    const double slip = vf::contact_slip(R, n, v[i], omega[i], rc, ut);
-    vf::coulomb_force(Fn, mat.friction, slip, ut, 1.0 / m + R * R / I, dt, Ft);
-    double F[3];
-    for (int c2 = 0; c2 < 3; c2++) F[c2] = Fn * n[c2] + Ft[c2];
+    double F[3], tq[3];
+    vf::hertz_wall_force(*damping, estar, mat.friction, R, m, I, n, delta, v[i], omega[i],
+                         vimpact[i], yield_velocity(i), dt, F, tq);
     vf::add3(f[i], F, f[i]);
-    double tq[3];
-    vf::cross3(rc, Ft, tq);
     vf::add3(torque[i], tq, torque[i]);
     for (int c2 = 0; c2 < 3; c2++) {
       fc[CFX + c2] = F[c2];
@@ -1176,7 +896,7 @@ void FixWallMesh::contact_forces(int setup)
     if (setup) continue;
     double J[3];
     for (int c2 = 0; c2 < 3; c2++) J[c2] = F[c2] * dt;
-    tally_impulse(tri[k].wall, J);
+    tally_impulse(wall, J);
   }
 }
 
@@ -1190,29 +910,26 @@ void FixWallMesh::contact_forces(int setup)
 void FixWallMesh::hertz_contact_start(int i, double vin, int wall, const char *where)
 {
   vimpact[i] = vin;
-  const double R = atom->radius[i], m = atom->rmass[i], dt = update->dt;
-  const double tc = vf::hertz_contact_time(m, R, estar, vin);
-  const double need = tc / vf::HERTZ_STEPS;
-  if (dt > need * (1.0 + 1e-12) && hertz_error.empty())
+  const double R = atom->radius[i], dt = update->dt;
+  const vf::HertzStart h =
+      vf::hertz_start(*damping, estar, atom->rmass[i], R, vin, yield_velocity(i), core, dt);
+  const double tc = h.tc, en = h.en, top = h.top;
+  if (h.coarse && hertz_error.empty())
     hertz_error = fmt::format(
         "Fix wall/mesh: bead {} hits wall {} at {:.4g} m/s{}: its Hertz contact lasts "
         "{:.3g} s, {:.3g} time steps of {:.3g} s; model hertz needs {} steps per contact: "
         "use timestep {:.3g} s or smaller (or model impulse)",
-        (long) atom->tag[i], files[wall], vin, where, tc, tc / dt, dt, vf::HERTZ_STEPS, need);
-  const double en = vf::restitution(vin, yield_velocity(i));
-  if (en < damping->emin())
+        (long) atom->tag[i], files[wall], vin, where, tc, tc / dt, dt, vf::HERTZ_STEPS, h.need);
+  if (h.below_emin)
     error->one(FLERR,
                "Fix wall/mesh: bead {} at {:.4g} m/s against wall {}: e_n = {:.4g} is below the "
                "smallest restitution model hertz represents ({:.4g}): use model impulse",
                (long) atom->tag[i], vin, files[wall], en, damping->emin());
-  const double top = damping->max_overlap(damping->alpha(en)) *
-      vf::hertz_overlap_scale(m, vf::hertz_stiffness(estar, R), vin);
-  if (top > (1.0 - core) * R && !warned_core) {
+  if (h.beyond_core && !warned_core) {
     warned_core = 1;
     // a core whose shell holds the overlap with 5 % to spare, else none fits
-    const double fit = std::floor(100.0 * (1.0 - 1.05 * top / R)) / 100.0;
-    const std::string cure = fit > 0.0
-        ? fmt::format("core {:.2f} or smaller, or model impulse", fit)
+    const std::string cure = h.fit > 0.0
+        ? fmt::format("core {:.2f} or smaller, or model impulse", h.fit)
         : std::string("model impulse");
     error->warning(FLERR,
                    "Fix wall/mesh: bead {} at {:.4g} m/s against wall {}: its Hertz overlap "
@@ -1255,19 +972,18 @@ void FixWallMesh::rod_contact_start(int i, double tj, double ms, double R, doubl
   const int slot = rod_slot(i, tj, 1);
   rodstate[i][slot * NRS + RVIMP] = vin;
   const double dt = update->dt;
-  const double tc = vf::hertz_contact_time(ms, R, estar, vin);
-  const double need = tc / vf::HERTZ_STEPS;
-  if (dt > need * (1.0 + 1e-12) && hertz_error.empty())
+  const double vy = vymode == VY_SPHERE ? vy_sphere
+                                        : vf::yield_velocity_mass(mat.yield, estar, R, ms);
+  const vf::HertzStart h = vf::hertz_start(*damping, estar, ms, R, vin, vy, core, dt);
+  const double tc = h.tc, en = h.en;
+  if (h.coarse && hertz_error.empty())
     hertz_error = fmt::format(
         "Fix wall/mesh: the rod {}-{} hits wall {} at {:.4g} m/s{}: its Hertz contact lasts "
         "{:.3g} s, {:.3g} time steps of {:.3g} s; model hertz needs {} steps per contact: "
         "use timestep {:.3g} s or smaller (or model impulse)",
         (long) atom->tag[i], (long) tj, files[wall], vin, where, tc, tc / dt, dt,
-        vf::HERTZ_STEPS, need);
-  const double vy = vymode == VY_SPHERE ? vy_sphere
-                                        : vf::yield_velocity_mass(mat.yield, estar, R, ms);
-  const double en = vf::restitution(vin, vy);
-  if (en < damping->emin())
+        vf::HERTZ_STEPS, h.need);
+  if (h.below_emin)
     error->one(FLERR,
                "Fix wall/mesh: the rod {}-{} at {:.4g} m/s against wall {}: e_n = {:.4g} is below "
                "the smallest restitution model hertz represents ({:.4g}): use model impulse",
@@ -1328,35 +1044,14 @@ void FixWallMesh::rod_forces(int setup)
       const double R = std::min(radius[i], radius[j]);
       const double mi = rmass[i], mj = rmass[j];
       const double Ii = 0.4 * mi * radius[i] * radius[i], Ij = 0.4 * mj * radius[j] * radius[j];
-      double lo[3], hi[3];
-      for (int c = 0; c < 3; c++) {
-        lo[c] = std::min(x[i][c], x[j][c]) - R;
-        hi[c] = std::max(x[i][c], x[j][c]) + R;
-      }
-      index.query(lo, hi, cand);
-      double dbest = R, ubest = 0.0, cbest[3] = {0, 0, 0};
-      int kbest = -1;
-      for (int t : cand) {
-        const double *bx = &rodbox[6 * t];
-        if (bx[0] > hi[0] || bx[3] < lo[0] || bx[1] > hi[1] || bx[4] < lo[1] || bx[2] > hi[2] ||
-            bx[5] < lo[2])
-          continue;
-        for (int e = 0; e < 3; e++) {
-          if (!rodedge[3 * t + e]) continue;
-          const double *p = tri[t].v[e], *q = tri[t].v[(e + 1) % 3];
-          double u, w;
-          const double d = std::sqrt(vf::segment_segment(x[i], x[j], p, q, u, w));
-          if (d >= dbest || u <= 1e-6 || u >= 1.0 - 1e-6) continue;
-          dbest = d;
-          ubest = u;
-          for (int k = 0; k < 3; k++) cbest[k] = p[k] + w * (q[k] - p[k]);
-          kbest = t;
-        }
-      }
+      double ubest, cbest[3];
+      int kbest;
+      const double dbest = walls.rod_nearest_edge(x[i], x[j], R, ubest, cbest, kbest);
+      const int wall = kbest >= 0 ? walls.triangles()[kbest].wall : -1;
       double *rs = slot >= 0 ? &rodstate[i][slot * NRS] : nullptr;
       if (setup && rs && rs[RVIMP] > 0.0 && kbest >= 0) {
         const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, ubest);
-        rod_contact_start(i, (double) tj, ms, R, rs[RVIMP], tri[kbest].wall,
+        rod_contact_start(i, (double) tj, ms, R, rs[RVIMP], wall,
                           " (a contact carried into this run)");
       }
       if (setup && rs && rs[RVIMP] > 0.0 && rs[RSTEP] == step && rs[RXI] == x[i][0] &&
@@ -1384,24 +1079,18 @@ void FixWallMesh::rod_forces(int setup)
       const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, u);
       const double Is = 1.0 / vf::rod_inverse_mass(Ii, Ij, u);
       if (!rs || rs[RVIMP] == 0.0) {    // a new contact: its impact speed sets e_n
-        rod_contact_start(i, (double) tj, ms, R, std::max(-vn, 1e-30), tri[kbest].wall, "");
+        rod_contact_start(i, (double) tj, ms, R, std::max(-vn, 1e-30), wall, "");
         slot = rod_slot(i, (double) tj, 0);
         seen[slot] = 1;
         rs = &rodstate[i][slot * NRS];
-        tally[4 * tri[kbest].wall] += 1.0;
+        tally[4 * wall] += 1.0;
         tally[4 * files.size()] += 1.0;
       }
       const double vy = vymode == VY_SPHERE ? vy_sphere
                                             : vf::yield_velocity_mass(mat.yield, estar, R, ms);
-      const double en = vf::restitution(rs[RVIMP], vy);
-      const double kn = vf::hertz_stiffness(estar, R);
-      const double Fn = vf::hertz_normal_force(kn, ms, damping->alpha(en), delta, vn);
-      double rc[3], ut[3], Ft[3];
-      const double slip = vf::contact_slip(R, n, vc, wc, rc, ut);
-      vf::coulomb_force(Fn, mat.friction, slip, ut, 1.0 / ms + R * R / Is, dt, Ft);
       double F[3], T[3];
-      for (int k = 0; k < 3; k++) F[k] = Fn * n[k] + Ft[k];
-      vf::cross3(rc, Ft, T);
+      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, Is, n, delta, vc, wc, rs[RVIMP],
+                           vy, dt, F, T);
       share(i, j, u, F, T);
       rs[RU] = u;
       for (int k = 0; k < 3; k++) {
@@ -1414,7 +1103,7 @@ void FixWallMesh::rod_forces(int setup)
       if (!setup) {
         double J[3];
         for (int k = 0; k < 3; k++) J[k] = F[k] * dt;
-        tally_impulse(tri[kbest].wall, J);
+        tally_impulse(wall, J);
       }
     }
     for (int k = 0; k < RSLOTS; k++)
@@ -1459,7 +1148,7 @@ void FixWallMesh::write_restart(FILE *fp)
   MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
   // -(number of walls) marks the layout with the rod impacts after the per-wall tallies,
   // -(number of triangles) - 1 the one with the wall's time after them
-  std::vector<double> list{-(double) files.size(), -(double) tri.size() - 1.0};
+  std::vector<double> list{-(double) files.size(), -(double) walls.triangles().size() - 1.0};
   list.insert(list.end(), tally_all.begin(), tally_all.end());
   list.push_back(wall_time);
   if (comm->me == 0) {
@@ -1481,9 +1170,10 @@ void FixWallMesh::restart(char *buf)
     error->all(FLERR, "Fix wall/mesh {}: the restart file holds the tallies of {} walls, the fix "
                       "has {}: give the same STL files in the same order", id, nwall,
                files.size());
-  if (ntri != (bigint) tri.size() && comm->me == 0)
+  const size_t ntri_now = walls.triangles().size();
+  if (ntri != (bigint) ntri_now && comm->me == 0)
     error->warning(FLERR, "Fix wall/mesh {}: the walls had {} triangles when the restart file "
-                          "was written, now {}", id, ntri, tri.size());
+                          "was written, now {}", id, ntri, ntri_now);
   // the whole sum goes to rank 0: compute_scalar/vector add up the ranks' tallies
   std::fill(tally.begin(), tally.end(), 0.0);
   if (comm->me == 0)
@@ -1523,7 +1213,7 @@ void FixWallMesh::grow_arrays(int nmax)
 void FixWallMesh::clear_caches(int i)
 {
   ccount[i] = -1;
-  for (int k = 0; k < RCSLOTS; k++) rodclear[i][k * NRC + RCTAG] = 0.0;
+  for (int k = 0; k < RCSLOTS; k++) rodclear[i][k * NRC + vf::WallSweep::RCTAG] = 0.0;
 }
 
 void FixWallMesh::copy_arrays(int i, int j, int)
@@ -1616,7 +1306,7 @@ double FixWallMesh::memory_usage()
   return (double) atom->nmax * (1 + NCACHE + RSLOTS * NRS) * sizeof(double) +
       (double) nmax_rod * (5 + NDBUF) * sizeof(double) +
       (double) nmax_c * (sizeof(int) * (1 + KMAX) + sizeof(double) * (KMAX + 4 + RCSLOTS * NRC)) +
-      (double) tri.size() * sizeof(vf::Triangle) + (double) nmax_f * NFS * sizeof(double);
+      (double) walls.triangles().size() * sizeof(vf::Triangle) + (double) nmax_f * NFS * sizeof(double);
 }
 
 /* ----------------------------------------------------------------------
@@ -1646,37 +1336,14 @@ void FixWallMesh::step_to_body(double t0, double t1)
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
-  const double *V = motion.velocity();
   grow_frame();
-  if (!motion.rotating()) {
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      motion.to_body(t1, x[i], x[i]);
-      for (int k = 0; k < 3; k++) v[i][k] -= V[k];
-    }
-    return;
+  if (motion.rotating()) {
+    step_t0 = t0;
+    motion.rotation(0.5 * (t0 + t1), frame_R);
   }
-  step_t0 = t0;
-  motion.rotation(0.5 * (t0 + t1), frame_R);
-  double W[3];
-  motion.angular_velocity(W);
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double *fs = fsave[i];
-    double p0[3], b0[3], b1[3], w[3];
-    vf::copy3(v[i], &fs[SVX]);
-    vf::copy3(omega[i], &fs[SWX]);
-    for (int k = 0; k < 3; k++) p0[k] = x[i][k] - dt * v[i][k];
-    motion.to_body(t0, p0, b0);
-    motion.to_body(t1, x[i], b1);
-    vf::copy3(b1, x[i]);
-    for (int k = 0; k < 3; k++) v[i][k] = (b1[k] - b0[k]) / dt;
-    vf::sub3(omega[i], W, w);
-    vf::unrotate_vector(frame_R, w, omega[i]);
-    vf::copy3(v[i], &fs[SBVX]);
-    vf::copy3(omega[i], &fs[SBWX]);
-  }
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit)
+      vf::step_to_body(motion, frame_R, t0, t1, update->dt, x[i], v[i], omega[i], fsave[i]);
 }
 
 void FixWallMesh::step_to_world(double t1)
@@ -1684,78 +1351,9 @@ void FixWallMesh::step_to_world(double t1)
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double *V = motion.velocity();
-  if (!motion.rotating()) {
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      motion.to_world(t1, x[i], x[i]);
-      for (int k = 0; k < 3; k++) v[i][k] += V[k];
-    }
-    return;
-  }
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double *fs = fsave[i];
-    double d[3], dw[3];
-    motion.to_world(t1, x[i], x[i]);
-    vf::sub3(v[i], &fs[SBVX], d);
-    vf::rotate_vector(frame_R, d, dw);
-    vf::add3(&fs[SVX], dw, v[i]);
-    vf::sub3(omega[i], &fs[SBWX], d);
-    vf::rotate_vector(frame_R, d, dw);
-    vf::add3(&fs[SWX], dw, omega[i]);
-  }
-  motion.rotation(0.0, frame_R);
-}
-
-/* ----------------------------------------------------------------------
-   a bead impact on a turning wall at time tc, body position pc: the bead's velocity and spin
-   become its world ones (those of the step with the changes so far) relative to the wall's
-   at the touch, in the body frame (vin, win; the step's chord values are kept in vkeep, wkeep);
-   touch_done then puts the impact's change on the chord for the rest of the step and, turned
-   with the pose at tc, on the world velocity and spin (fsave), which step_to_world returns
-------------------------------------------------------------------------- */
-
-void FixWallMesh::touch_velocity(int i, double tc, const double pc[3], double Rc[3][3],
-                                 double vkeep[3], double wkeep[3], double vin[3], double win[3])
-{
-  double *fs = fsave[i];
-  double d[3], vw[3], ww[3], xw[3], vs[3], W[3];
-  vf::copy3(atom->v[i], vkeep);
-  vf::copy3(atom->omega[i], wkeep);
-  vf::sub3(vkeep, &fs[SBVX], d);
-  vf::rotate_vector(frame_R, d, vw);
-  vf::add3(&fs[SVX], vw, vw);
-  vf::sub3(wkeep, &fs[SBWX], d);
-  vf::rotate_vector(frame_R, d, ww);
-  vf::add3(&fs[SWX], ww, ww);
-  motion.rotation(tc, Rc);
-  motion.to_world(tc, pc, xw);
-  motion.surface_velocity(xw, vs);
-  motion.angular_velocity(W);
-  vf::sub3(vw, vs, d);
-  vf::unrotate_vector(Rc, d, vin);
-  vf::sub3(ww, W, d);
-  vf::unrotate_vector(Rc, d, win);
-  vf::copy3(vin, atom->v[i]);
-  vf::copy3(win, atom->omega[i]);
-}
-
-void FixWallMesh::touch_done(int i, const double Rc[3][3], const double vkeep[3],
-                             const double wkeep[3], const double vin[3], const double win[3])
-{
-  double *fs = fsave[i];
-  double dv[3], dw[3], g[3];
-  vf::sub3(atom->v[i], vin, dv);
-  vf::sub3(atom->omega[i], win, dw);
-  vf::add3(vkeep, dv, atom->v[i]);
-  vf::add3(wkeep, dw, atom->omega[i]);
-  vf::add3(&fs[SBVX], dv, &fs[SBVX]);
-  vf::add3(&fs[SBWX], dw, &fs[SBWX]);
-  vf::rotate_vector(Rc, dv, g);
-  vf::add3(&fs[SVX], g, &fs[SVX]);
-  vf::rotate_vector(Rc, dw, g);
-  vf::add3(&fs[SWX], g, &fs[SWX]);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) vf::step_to_world(motion, frame_R, t1, x[i], v[i], omega[i], fsave[i]);
+  if (motion.rotating()) motion.rotation(0.0, frame_R);
 }
 
 /* ----------------------------------------------------------------------
@@ -1774,30 +1372,10 @@ void FixWallMesh::instant_to_body(double t)
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   grow_frame();
   motion.rotation(t, frame_R);
-  double W[3];
-  motion.angular_velocity(W);
-  for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double *fs = fsave[i];
-    vf::copy3(x[i], &fs[SX]);
-    vf::copy3(v[i], &fs[SVX]);
-    vf::copy3(omega[i], &fs[SWX]);
-    double vs[3], r[3];
-    motion.surface_velocity(x[i], vs);
-    motion.to_body(t, x[i], x[i]);
-    vf::sub3(v[i], vs, r);
-    if (!motion.rotating()) {
-      vf::copy3(r, v[i]);
-      continue;
-    }
-    vf::unrotate_vector(frame_R, r, v[i]);
-    vf::sub3(omega[i], W, r);
-    vf::unrotate_vector(frame_R, r, omega[i]);
-    if (i < nlocal) {
-      vf::unrotate_vector(frame_R, f[i], f[i]);
-      vf::unrotate_vector(frame_R, torque[i], torque[i]);
-    }
-  }
+  for (int i = 0; i < nall; i++)
+    if (mask[i] & groupbit)
+      vf::instant_to_body(motion, frame_R, t, x[i], v[i], omega[i], i < nlocal ? f[i] : nullptr,
+                          i < nlocal ? torque[i] : nullptr, fsave[i]);
 }
 
 void FixWallMesh::instant_to_world()
@@ -1806,17 +1384,10 @@ void FixWallMesh::instant_to_world()
   double **f = atom->f, **torque = atom->torque;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double *fs = fsave[i];
-    vf::copy3(&fs[SX], x[i]);
-    vf::copy3(&fs[SVX], v[i]);
-    vf::copy3(&fs[SWX], omega[i]);
-    if (motion.rotating() && i < nlocal) {
-      vf::rotate_vector(frame_R, f[i], f[i]);
-      vf::rotate_vector(frame_R, torque[i], torque[i]);
-    }
-  }
+  for (int i = 0; i < nall; i++)
+    if (mask[i] & groupbit)
+      vf::instant_to_world(motion, frame_R, x[i], v[i], omega[i], i < nlocal ? f[i] : nullptr,
+                           i < nlocal ? torque[i] : nullptr, fsave[i]);
   motion.rotation(0.0, frame_R);
 }
 

@@ -1,8 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    vortexfiber: fix wall/mesh, triangle-mesh (STL) walls with the bead-wall impact model of
-   Peng, Chen & Qi (2026) section 2.2. Geometry and contact laws in src_fix/core/trimesh.*,
-   src_fix/core/impact.*, wall motion in src_fix/core/wall_motion.*; this class is the LAMMPS
-   glue (docs/fix_wall_mesh.md).
+   Peng, Chen & Qi (2026) section 2.2. The sweeps, searches and contact laws are the core's
+   (src_fix/core/wall_sweep.*, impact.*, trimesh.*, wall_motion.*); this class is the LAMMPS
+   glue (docs/fix_wall_mesh.md): per-atom storage, communication, tallies and messages.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_WALL_MESH_H
@@ -13,6 +13,7 @@
 #include "impact.h"
 #include "trimesh.h"
 #include "wall_motion.h"
+#include "wall_sweep.h"
 
 #include <array>
 #include <memory>
@@ -61,10 +62,7 @@ class FixWallMesh : public Fix {
   vf::ImpactMaterial mat;
   double estar, vy_sphere;
   std::vector<std::string> files;
-  std::vector<vf::Triangle> tri;
-  std::vector<char> rodedge;    // per triangle edge: rods test it (open or convex, once)
-  std::vector<double> rodbox;   // per triangle with a rod edge: its box (lo, hi); else empty
-  vf::MeshIndex index;
+  vf::WallSweep walls;    // the triangles of all walls, their index and the sweeps
   std::unique_ptr<vf::HertzDamping> damping;
   double rmax;          // largest bead radius in the group
   int index_built;
@@ -82,7 +80,6 @@ class FixWallMesh : public Fix {
   // restarted gets the force an uninterrupted run had at that step
   enum { CFX, CFY, CFZ, CTX, CTY, CTZ, CXX, CXY, CXZ, CSTEP, NCACHE };
   double **fcache;
-  std::vector<int> cand;
 
   // rod contact, per owned and ghost bead: the straight last leg of the step (start xleg,
   // fraction of the step legtau), the rod pass's changes (dbuf) and what forward comm carries
@@ -100,13 +97,11 @@ class FixWallMesh : public Fix {
 
   // search cache (rank-local, rebuilt after sorting, exchange and at each run's setup; it only
   // skips triangles and edges that cannot be touched, so results do not depend on it):
-  // per bead, the triangles within radius + skin of a reference position (sorted by distance
-  // from it; count -1 = none yet, -2 = too many: full search); per rod (bond slot of the
-  // handling bead), a lower bound of the distance from a reference point to every rod edge
-  static constexpr int KMAX = 24;    // triangles per bead list
-  enum { RCX, RCY, RCZ, RCLEAR, RHALF, RCTAG, RTI, RTJ, NRC };
+  // per bead, its vf::BeadCache rows; per rod (bond slot of the handling bead), the
+  // vf::WallSweep::RodClear row
+  static constexpr int KMAX = vf::BeadCache::KMAX;
+  static constexpr int NRC = vf::WallSweep::ROD_CLEAR;
   static constexpr int RCSLOTS = 2;
-  double skin;
   int usecache;    // cache yes|no
   int nmax_c;
   int *ccount;
@@ -114,7 +109,7 @@ class FixWallMesh : public Fix {
   double **cdist, **cref, **rodclear;
   double *travel;    // per bead: path length swept so far (rods: how far a rod can have moved)
   std::vector<std::array<int, 5>> rodlist;    // rod_contacts: handled rods (i, j, m, colour, near)
-  void bead_candidates(int i, const double p0[3], const double d[3], double R);
+  vf::BeadCache bead_cache(int i) { return {&ccount[i], clist[i], cdist[i], cref[i]}; }
   bool rod_far(int i, int m, int j, double R);
   void clear_caches(int i);
 
@@ -130,7 +125,6 @@ class FixWallMesh : public Fix {
   void build_index();
   void check_start();
   double yield_velocity(int i) const;
-  double nearest(const double p[3], double range, int &k, double c[3], int &feature);
   void contact_forces(int setup);
   void hertz_contact_start(int i, double vin, int wall, const char *where);
   void stop_on_hertz_error();
@@ -140,19 +134,15 @@ class FixWallMesh : public Fix {
   vf::WallMotion motion;
   double wall_time;      // s since the fix was defined, advanced by dt each step; in restarts
   double frame_R[3][3];  // rotation of the body frame into the world frame for this pass
-  enum { SX, SY, SZ, SVX, SVY, SVZ, SWX, SWY, SWZ, SBVX, SBVY, SBVZ, SBWX, SBWY, SBWZ, NFS };
+  static constexpr int NFS = vf::FRAME_ROW;
   int nmax_f;
-  double **fsave;        // per atom: world position, velocity, spin; body velocity and spin
+  double **fsave;        // per atom: its vf::FrameRow
   void grow_frame();
   void step_to_body(double t0, double t1);
   void step_to_world(double t1);
   void instant_to_body(double t);
   void instant_to_world();
   double step_t0;        // the wall's time at the start of this step
-  void touch_velocity(int i, double tc, const double pc[3], double Rc[3][3], double vkeep[3],
-                      double wkeep[3], double vin[3], double win[3]);
-  void touch_done(int i, const double Rc[3][3], const double vkeep[3], const double wkeep[3],
-                  const double vin[3], const double win[3]);
   // the wall gets -J (R: the pose of J's frame, default frame_R)
   void tally_impulse(int wall, const double J[3], const double (*R)[3] = nullptr);
 };
