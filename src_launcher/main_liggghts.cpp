@@ -7,6 +7,7 @@
 
 #include "fix_beadrod.h"
 #include "fix_cfd_drag.h"
+#include "fix_wall_mesh.h"
 
 #include "input.h"
 #include "lammps.h"
@@ -50,6 +51,7 @@ void register_fixes(LAMMPS *lmp)
   std::map<std::string, FixCreator> &styles = *(lmp->modify->*fix_map_member(FixMapAccess()));
   styles["beadrod"] = &create_fix<FixBeadRod>;
   styles["cfd/drag"] = &create_fix<FixCfdDrag>;
+  styles["wall/mesh"] = &create_fix<FixWallMesh>;
 }
 
 }    // namespace
