@@ -1,7 +1,8 @@
 """The validation cases on Debian's LIGGGHTS 3.8.0 (``vortexfiber-liggghts``: ``atom_style hybrid
 molecular sphere``, bead orientations carried by fix beadrod, ``fix nve/sphere``; its input scripts in
 input_scripts/liggghts/) against the PyPI build running the LAMMPS scripts of input_scripts/, each on 1
-and 2 ranks: every number a case reports agrees to 1e-8 relative (docs/engines.md). Skipped only when
+and 2 ranks: every number a case reports agrees to 1e-8 relative (docs/engines.md); among them fix wall/mesh
+(beads and fibers on a plate, normal and oblique, impulse and hertz; rod-edge contact; moving walls). Skipped only when
 Debian's LIGGGHTS is not installed; installed but without a built ``vortexfiber-liggghts`` the tests fail
 and say how to build it. The launcher look-up and the scenes' refusal of the engine are checked without it."""
 from __future__ import annotations
@@ -78,11 +79,98 @@ def channel(tmp: pathlib.Path, engine: str) -> dict:
             "read": lambda: {"state": _final(tmp / "final.dump")[:, 1:]}}
 
 
+def _script(name: str, engine: str) -> pathlib.Path:
+    return SCRIPTS / ("liggghts" if engine == "liggghts" else "") / name
+
+
+def _tallies(path: pathlib.Path, rods: bool = False) -> dict:
+    """The fix wall/mesh outputs printed at the end of a run (impacts, impacts on the wall, the
+    wall's impulse x y z, [rod impacts]), compared as counts and as impulse; the run must have had
+    impacts (and rod impacts)."""
+    t = np.loadtxt(path, ndmin=1)
+    assert t[0] > 0, f"no wall impact in {path}: {t}"
+    if rods:
+        assert t[5] > 0, f"no rod impact in {path}: {t}"
+    return {"impacts": np.r_[t[:2], t[5:]], "impulse": t[2:5]}
+
+
+def bead_plate(model: str, vt: float, nbeads: int):
+    """Beads dropped on a plate (in.bead_plate, fix wall/mesh): the final state."""
+    def case(tmp: pathlib.Path, engine: str) -> dict:
+        from vortexfiber import geometry
+        out = tmp / "final.txt"
+        return {"script": _script("in.bead_plate", engine),
+                "vars": {"plate": geometry.write_plate(tmp / "plate.stl"), "model": model, "vt": vt,
+                         "nbeads": nbeads, "out": out},
+                "read": lambda: {"state": _final(out)[:, 1:]}}
+    return case
+
+
+def fiber_plate(model: str, vt: float):
+    """The crimped fiber dropped on a plate (in.fiber_plate, 1500 steps): final x, v, omega, f, torque,
+    contact speeds and the wall's tallies."""
+    def case(tmp: pathlib.Path, engine: str) -> dict:
+        from vortexfiber import geometry
+        dump, tallies = tmp / "final.dump", tmp / "tallies.txt"
+        return {"script": _script("in.fiber_plate", engine),
+                "vars": {"plate": geometry.write_plate(tmp / "plate.stl"), "model": model, "vt": vt,
+                         "steps": 1500, "dump": dump, "tallies": tallies},
+                "read": lambda: {"state": _final(dump)[:, 1:], **_tallies(tallies)}}
+    return case
+
+
+def _hybrid_data(tmp: pathlib.Path, engine: str, f, box) -> dict:
+    """LIGGGHTS has no create_bonds: its scripts read the fiber the LAMMPS scripts make."""
+    from vortexfiber import fiber
+    if engine != "liggghts":
+        return {}
+    return {"data": fiber.write_data(tmp / "fiber.data", f, box=box, atom_style="hybrid bond sphere")}
+
+
+def fiber_edge(model: str):
+    """A fiber dropped across the top edge of a fin (in.fiber_edge): only a rod touches it."""
+    def case(tmp: pathlib.Path, engine: str) -> dict:
+        from vortexfiber import fiber
+        from wallscene import fin_stl
+        dump, tallies = tmp / "final.dump", tmp / "tallies.txt"
+        f = fiber.straight(1e-3, n_rods=10, start=(-0.475e-3, 0.0, 30e-6))
+        timing = {"dt": 2e-8, "steps": 500} if model == "impulse" else {"dt": 1e-9, "steps": 6000}
+        return {"script": _script("in.fiber_edge", engine),
+                "vars": {"fin": fin_stl(tmp / "fin.stl"), "model": model, **timing, "dump": dump,
+                         "traj": tmp / "traj.dump", "tallies": tallies,
+                         **_hybrid_data(tmp, engine, f, (-8e-4, 8e-4, -8e-4, 8e-4, -8e-4, 8e-4))},
+                "read": lambda: {"state": _final(dump)[:, 1:], **_tallies(tallies, rods=True)}}
+    return case
+
+
+def rotating_can(motion: str):
+    """A fiber thrown outwards in a closed can that turns (or translates): fix wall/mesh move."""
+    def case(tmp: pathlib.Path, engine: str) -> dict:
+        from vortexfiber import fiber, geometry
+        dump = tmp / "final.dump"
+        f = fiber.straight(5e-4, n_rods=5, start=(1.2e-3, -0.15e-3, -0.2e-3), direction=(0, 0.6, 0.8))
+        return {"script": _script("in.fiber_rotating_cylinder", engine),
+                "vars": {"can": geometry.write_can(tmp / "can.stl", 1.5e-3, 1e-3), "motion": motion,
+                         "steps": 6000, "dump": dump,
+                         **_hybrid_data(tmp, engine, f, (-2e-3, 2e-3, -2e-3, 2e-3, -1e-3, 1e-3))},
+                "read": lambda: {"state": _final(dump)[:, 1:]}}
+    return case
+
+
 CASES = {
     "cantilever_small": cantilever(0.03),
     "cantilever_elastica": cantilever(2.0),
     "bending_frequency": bending,
     "channel_cantilever": channel,
+    "bead_plate_normal": bead_plate("impulse", 0.0, 1),
+    "beads_plate_oblique": bead_plate("impulse", 0.5, 4),
+    "beads_plate_oblique_hertz": bead_plate("hertz", 0.5, 4),
+    "fiber_plate_normal": fiber_plate("impulse", 0.0),
+    "fiber_plate_oblique_hertz": fiber_plate("hertz", 0.5),
+    "fiber_edge_rod": fiber_edge("impulse"),
+    "fiber_edge_rod_hertz": fiber_edge("hertz"),
+    "rotating_can": rotating_can("move rotate 0 0 0 0 0 1 period 1e-3"),
+    "moving_can": rotating_can("move linear 2 1 0"),
 }
 
 _results: dict = {}
@@ -185,6 +273,33 @@ def test_liggghts_cfd_drag_refuses_dispersion(launcher, tmp_path, keyword):
     proc = run.run_script(script, nprocs=1, cwd=tmp_path, engine="liggghts", check=False, timeout=120)
     assert proc.returncode != 0
     assert f"keyword {keyword.split()[0]}: turbulent dispersion is not available on LIGGGHTS" in proc.stdout + proc.stderr
+
+
+@needs_liggghts
+@pytest.mark.parametrize("args, message", [
+    ("frictoin 0.3", "Unknown fix wall/mesh keyword frictoin"),
+    ("rods maybe", "Fix wall/mesh rods must be yes or no, got maybe"),
+    ("model soft", "Fix wall/mesh: unknown wall model 'soft'"),
+])
+def test_liggghts_wall_mesh_names_a_bad_keyword(launcher, tmp_path, args, message):
+    from vortexfiber import geometry
+    plate = geometry.write_plate(tmp_path / "plate.stl")
+    script = tmp_path / "in.case"
+    script.write_text(f"""units si
+atom_style sphere
+atom_modify map array sort 0 0
+region box block -1e-3 1e-3 -1e-3 1e-3 -1e-4 1e-3 units box
+create_box 1 box
+create_atoms 1 single 0 0 5e-5 units box
+set group all diameter 20e-6
+set group all density 1540
+fix nve all nve/sphere
+fix w all wall/mesh {plate} {args}
+run 1
+""")
+    proc = run.run_script(script, nprocs=1, cwd=tmp_path, engine="liggghts", check=False, timeout=120)
+    assert proc.returncode != 0
+    assert message in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-2000:]
 
 
 @needs_liggghts
