@@ -276,6 +276,42 @@ def test_liggghts_cfd_drag_refuses_dispersion(launcher, tmp_path, keyword):
 
 
 @needs_liggghts
+@pytest.mark.parametrize("model", ["impulse", "hertz"])
+def test_liggghts_wall_mesh_restart(launcher, tmp_path, model):
+    """The crimped fiber on the plate on LIGGGHTS (in.fiber_plate), 2 x 1500 steps: split by
+    write_restart and run on, or restarted from that file on 1 and 2 ranks, it follows the straight
+    run's trajectory and tallies (1e-10; with hertz a bead is in contact when the file is written:
+    its impact speed and last contact force carry over)."""
+    from vortexfiber import geometry
+    base = {"repo": REPO, "plate": geometry.write_plate(tmp_path / "plate.stl"), "model": model,
+            "restart_file": tmp_path / "split.restart"}
+
+    def go(name, nprocs=1, **extra):
+        dump, tallies = tmp_path / f"{name}.dump", tmp_path / f"{name}.tallies"
+        run.run_script(_script("in.fiber_plate", "liggghts"), {**base, "dump": dump, "tallies": tallies, **extra},
+                       nprocs=nprocs, cwd=tmp_path, log=str(tmp_path / f"{name}.log"), engine="liggghts",
+                       timeout=600)
+        return _final(dump), np.loadtxt(tallies)
+
+    half, _ = go("half", steps=1500)
+    if model == "hertz":
+        assert half[:, 16].max() > 0.0, "no bead in a hertz contact at the split"
+    ref, tref = go("one", steps=3000)
+    assert tref[0] > 0
+    for name, nprocs, extra in (("split", 1, {"split": 1}), ("restart1", 1, {"restart": 1}),
+                                ("restart2", 2, {"restart": 1})):
+        got, tgot = go(name, nprocs, steps=1500, **extra)
+        assert got.shape == ref.shape
+        for cols in (slice(1, 4), slice(4, 7), slice(7, 10), slice(10, 13), slice(13, 16), slice(16, 17)):
+            assert np.abs(got[:, cols] - ref[:, cols]).max() <= 1e-10 * max(np.abs(ref[:, cols]).max(), 1e-300), \
+                (name, cols)
+        assert (tgot[:2] == tref[:2]).all(), (name, tgot, tref)
+        assert np.abs(tgot[2:] - tref[2:]).max() <= 1e-10 * np.abs(tref[2:]).max(), (name, tgot, tref)
+        if name == "restart2":
+            assert "Resetting per-atom state of Fix w Style wall/mesh" in (tmp_path / "restart2.log").read_text()
+
+
+@needs_liggghts
 @pytest.mark.parametrize("args, message", [
     ("frictoin 0.3", "Unknown fix wall/mesh keyword frictoin"),
     ("rods maybe", "Fix wall/mesh rods must be yes or no, got maybe"),

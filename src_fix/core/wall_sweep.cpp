@@ -451,6 +451,24 @@ double WallSweep::rod_nearest_edge(const double a[3], const double b[3], double 
 
 /* ---------------------------------------------------------------------- */
 
+bool rod_point(const double xi[3], const double xj[3], const double vi[3], const double vj[3],
+               const double wi[3], const double wj[3], double mi, double mj, double Ii, double Ij,
+               double u, const double c[3], double d, double R, RodPoint &p)
+{
+  double a[3];
+  for (int k = 0; k < 3; k++) a[k] = (1.0 - u) * xi[k] + u * xj[k];
+  sub3(a, c, p.n);
+  if (normalize3(p.n) <= 0.0) return false;
+  p.delta = R - d;
+  for (int k = 0; k < 3; k++) {
+    p.v[k] = (1.0 - u) * vi[k] + u * vj[k];
+    p.w[k] = (1.0 - u) * wi[k] + u * wj[k];
+  }
+  p.m = 1.0 / rod_inverse_mass(mi, mj, u);
+  p.I = 1.0 / rod_inverse_mass(Ii, Ij, u);
+  return true;
+}
+
 void hertz_wall_force(const HertzDamping &damping, double estar, double friction, double R,
                       double m, double I, const double n[3], double delta, const double v[3],
                       const double w[3], double vimpact, double vy, double dt, double F[3],

@@ -138,6 +138,17 @@ class WallSweep {
   bool outside_box(int t, const double lo[3], const double hi[3]) const;
 };
 
+// A rod (beads i, j) in contact at rod coordinate u with the edge point c at distance d: the
+// unit normal n from c to the axis, the overlap R - d, the contact point's velocity v and spin w
+// ((1 - u) : u of the beads') and its mass m* and inertia I* (see rod_impact). False if the axis
+// lies on the edge (no normal).
+struct RodPoint {
+  double n[3], delta, v[3], w[3], m, I;
+};
+bool rod_point(const double xi[3], const double xj[3], const double vi[3], const double vj[3],
+               const double wi[3], const double wj[3], double mi, double mj, double Ii, double Ij,
+               double u, const double c[3], double d, double R, RodPoint &p);
+
 // Hertz spring-dashpot with Coulomb friction of a sphere (or a rod's contact point: mass m,
 // inertia I) of radius R on a wall of unit normal n at overlap delta, moving with v and
 // spinning with w; e_n from the contact's impact speed vimpact. F: force, T: torque.

@@ -1065,19 +1065,13 @@ void FixWallMesh::rod_forces(int setup)
         continue;
       }
       const double u = ubest;
-      double a[3], n[3];
-      for (int k = 0; k < 3; k++) a[k] = (1.0 - u) * x[i][k] + u * x[j][k];
-      vf::sub3(a, cbest, n);
-      if (vf::normalize3(n) <= 0.0) continue;    // the axis on the edge: no direction
-      const double delta = R - dbest;
-      double vc[3], wc[3];
-      for (int k = 0; k < 3; k++) {
-        vc[k] = (1.0 - u) * v[i][k] + u * v[j][k];
-        wc[k] = (1.0 - u) * omega[i][k] + u * omega[j][k];
-      }
-      const double vn = vf::dot3(vc, n);
-      const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, u);
-      const double Is = 1.0 / vf::rod_inverse_mass(Ii, Ij, u);
+      vf::RodPoint cp;
+      // the axis on the edge: no direction
+      if (!vf::rod_point(x[i], x[j], v[i], v[j], omega[i], omega[j], mi, mj, Ii, Ij, u, cbest,
+                         dbest, R, cp))
+        continue;
+      const double ms = cp.m;
+      const double vn = vf::dot3(cp.v, cp.n);
       if (!rs || rs[RVIMP] == 0.0) {    // a new contact: its impact speed sets e_n
         rod_contact_start(i, (double) tj, ms, R, std::max(-vn, 1e-30), wall, "");
         slot = rod_slot(i, (double) tj, 0);
@@ -1089,8 +1083,8 @@ void FixWallMesh::rod_forces(int setup)
       const double vy = vymode == VY_SPHERE ? vy_sphere
                                             : vf::yield_velocity_mass(mat.yield, estar, R, ms);
       double F[3], T[3];
-      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, Is, n, delta, vc, wc, rs[RVIMP],
-                           vy, dt, F, T);
+      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, cp.I, cp.n, cp.delta, cp.v, cp.w,
+                           rs[RVIMP], vy, dt, F, T);
       share(i, j, u, F, T);
       rs[RU] = u;
       for (int k = 0; k < 3; k++) {

@@ -5,7 +5,8 @@
    rods are swept after the beads in two colours with the ghost beads' legs by forward comm
    and the changes back to the owners by reverse comm; model hertz adds the spring-dashpot in
    post_force. Moving walls take the beads into the wall's body frame around each pass.
-   Not on LIGGGHTS: restart files do not carry the fix's tallies and contact states.
+   Restart files carry the tallies, the walls' time and the beads' contact states (the layout
+   of the LAMMPS fix).
 ------------------------------------------------------------------------- */
 
 #include "fix_wall_mesh.h"
@@ -34,7 +35,8 @@ using namespace FixConst;
 using vf_liggghts::num;
 
 namespace {
-constexpr int CALLBACK_GROW = 0;    // Atom::add_callback of LAMMPS 2013
+enum { CALLBACK_GROW = 0, CALLBACK_RESTART = 1 };    // Atom::add_callback of LAMMPS 2013
+constexpr int NGLOBAL = 2;    // restart_global header: number of walls, number of triangles
 constexpr int NFWD = 15;            // rods: x, leg start, v, omega, leg fraction, changed, travel
 
 bool is_stl(const std::string &s)
@@ -219,16 +221,22 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = 0;
   peratom_freq = 1;
   create_attribute = 1;
+  restart_global = 1;
+  restart_peratom = 1;
   comm_forward = NFWD;
   comm_reverse = NDBUF;
 
   grow_arrays(atom->nmax);
   atom->add_callback(CALLBACK_GROW);
+  atom->add_callback(CALLBACK_RESTART);
 }
 
 FixWallMesh::~FixWallMesh()
 {
-  if (modify->find_fix(id) >= 0) atom->delete_callback(id, CALLBACK_GROW);
+  if (modify->find_fix(id) >= 0) {
+    atom->delete_callback(id, CALLBACK_GROW);
+    atom->delete_callback(id, CALLBACK_RESTART);
+  }
   memory->destroy(vimpact);
   memory->destroy(fcache);
   memory->destroy(ccount);
@@ -909,19 +917,13 @@ void FixWallMesh::rod_forces(int setup)
         continue;
       }
       const double u = ubest;
-      double a[3], n[3];
-      for (int k = 0; k < 3; k++) a[k] = (1.0 - u) * x[i][k] + u * x[j][k];
-      vf::sub3(a, cbest, n);
-      if (vf::normalize3(n) <= 0.0) continue;
-      const double delta = R - dbest;
-      double vc[3], wc[3];
-      for (int k = 0; k < 3; k++) {
-        vc[k] = (1.0 - u) * v[i][k] + u * v[j][k];
-        wc[k] = (1.0 - u) * omega[i][k] + u * omega[j][k];
-      }
-      const double vn = vf::dot3(vc, n);
-      const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, u);
-      const double Is = 1.0 / vf::rod_inverse_mass(Ii, Ij, u);
+      vf::RodPoint cp;
+      // the axis on the edge: no direction
+      if (!vf::rod_point(x[i], x[j], v[i], v[j], omega[i], omega[j], mi, mj, Ii, Ij, u, cbest,
+                         dbest, R, cp))
+        continue;
+      const double ms = cp.m;
+      const double vn = vf::dot3(cp.v, cp.n);
       if (!rs || rs[RVIMP] == 0.0) {
         rod_contact_start(i, (double) tj, ms, R, std::max(-vn, 1e-30), wall, "");
         slot = rod_slot(i, (double) tj, 0);
@@ -933,8 +935,8 @@ void FixWallMesh::rod_forces(int setup)
       const double vy = vymode == VY_SPHERE ? vy_sphere
                                             : vf::yield_velocity_mass(mat.yield, estar, R, ms);
       double F[3], T[3];
-      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, Is, n, delta, vc, wc, rs[RVIMP],
-                           vy, dt, F, T);
+      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, cp.I, cp.n, cp.delta, cp.v, cp.w,
+                           rs[RVIMP], vy, dt, F, T);
       share(i, j, u, F, T);
       rs[RU] = u;
       for (int k = 0; k < 3; k++) {
@@ -980,6 +982,84 @@ double FixWallMesh::compute_vector(int n)
                              : vf::len3(motion.velocity()) * wall_time;
   MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
   return tally_all[n];
+}
+
+/* ----------------------------------------------------------------------
+   restart files: as on LAMMPS, the number of walls and of triangles, the summed tallies and the
+   walls' time; per bead its hertz contact (impact speed, last force) and its rods' contacts
+------------------------------------------------------------------------- */
+
+void FixWallMesh::write_restart(FILE *fp)
+{
+  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> list;
+  list.push_back(-(double) files.size());
+  list.push_back(-(double) walls.triangles().size() - 1.0);
+  list.insert(list.end(), tally_all.begin(), tally_all.end());
+  list.push_back(wall_time);
+  if (comm->me == 0) {
+    const int size = (int) (list.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
+  }
+}
+
+void FixWallMesh::restart(char *buf)
+{
+  double head[NGLOBAL];
+  memcpy(head, buf, sizeof(head));
+  const int nwall = (int) std::fabs(head[0]);
+  const long long ntri = (long long) (-head[1] - 1.0);
+  if (head[0] >= 0.0 || head[1] >= 0.0)
+    vf_liggghts::all(lmp, FLERR, std::string("Fix wall/mesh ") + id + ": the restart file holds "
+                     "the fix's state in an older layout");
+  if (nwall != (int) files.size())
+    vf_liggghts::all(lmp, FLERR, std::string("Fix wall/mesh ") + id + ": the restart file holds "
+                     "the tallies of " + num(nwall) + " walls, the fix has " +
+                     num((long long) files.size()) + ": give the same STL files in the same order");
+  if (ntri != (long long) walls.triangles().size() && comm->me == 0)
+    error->warning(FLERR, vf_liggghts::lasting(
+        std::string("Fix wall/mesh ") + id + ": the walls had " + num(ntri) + " triangles when "
+        "the restart file was written, now " + num((long long) walls.triangles().size())));
+  // the whole sum goes to rank 0: compute_scalar/vector add up the ranks' tallies
+  std::fill(tally.begin(), tally.end(), 0.0);
+  if (comm->me == 0) memcpy(tally.data(), buf + sizeof(head), tally.size() * sizeof(double));
+  memcpy(&wall_time, buf + sizeof(head) + tally.size() * sizeof(double), sizeof(double));
+}
+
+int FixWallMesh::pack_restart(int i, double *buf)
+{
+  buf[0] = size_restart(0);
+  buf[1] = vimpact[i];
+  for (int k = 0; k < NCACHE; k++) buf[2 + k] = fcache[i][k];
+  for (int k = 0; k < RSLOTS * NRS; k++) buf[2 + NCACHE + k] = rodstate[i][k];
+  return size_restart(0);
+}
+
+void FixWallMesh::unpack_restart(int nlocal, int nth)
+{
+  double *extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += (int) extra[m];    // skip the values of earlier fixes
+  if ((int) extra[m] != size_restart(0))
+    vf_liggghts::one(lmp, FLERR, std::string("Fix wall/mesh ") + id + ": the restart file holds " +
+                     num((int) extra[m] - 1) + " values per bead, this fix needs " +
+                     num(size_restart(0) - 1));
+  vimpact[nlocal] = extra[m + 1];
+  for (int k = 0; k < NCACHE; k++) fcache[nlocal][k] = extra[m + 2 + k];
+  for (int k = 0; k < RSLOTS * NRS; k++) rodstate[nlocal][k] = extra[m + 2 + NCACHE + k];
+  travel[nlocal] = 0.0;
+  clear_caches(nlocal);
+}
+
+int FixWallMesh::size_restart(int /*nlocal*/)
+{
+  return 2 + NCACHE + RSLOTS * NRS;
+}
+
+int FixWallMesh::maxsize_restart()
+{
+  return 2 + NCACHE + RSLOTS * NRS;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1030,8 +1110,8 @@ void FixWallMesh::copy_arrays(int i, int j, int /*delflag*/)
 }
 
 // LIGGGHTS calls set_arrays for the group's atoms at the first setup after the fix was
-// defined (after pre_set_arrays): they keep their (empty) state; atoms created later start
-// with no contact
+// defined (after pre_set_arrays): they keep their state (none, or that of a restart file);
+// atoms created later start with no contact
 void FixWallMesh::pre_set_arrays()
 {
   keep_rows = 1;

@@ -36,6 +36,8 @@ class FixWallMesh : public Fix {
   void post_force(int);
   double compute_scalar();
   double compute_vector(int);
+  void write_restart(FILE *);
+  void restart(char *);
 
   void grow_arrays(int);
   void copy_arrays(int, int, int);
@@ -43,6 +45,10 @@ class FixWallMesh : public Fix {
   void set_arrays(int);
   int pack_exchange(int, double *);
   int unpack_exchange(int, double *);
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
   int pack_comm(int, int *, double *, int, int *);
   void unpack_comm(int, int, double *);
   int pack_reverse_comm(int, int, double *);
