@@ -41,10 +41,10 @@ struct SweepBead {
 enum FrameRow { FSX, FSY, FSZ, FSVX, FSVY, FSVZ, FSWX, FSWY, FSWZ, FSBVX, FSBVY, FSBVZ,
                 FSBWX, FSBWY, FSBWZ, FRAME_ROW };
 
-// A step of a moving wall from t0 to t0 + dt; R: the body frame's pose at the step's middle.
+// A step of a turning wall from time t0; R: the body frame's pose at the step's middle.
 struct WallStep {
   const WallMotion *motion = nullptr;
-  double t0 = 0.0, dt = 0.0;
+  double t0 = 0.0;
   double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 };
 
@@ -97,10 +97,6 @@ class WallSweep {
   // inside the rod): true, with the distance d and the triangle k
   bool rod_starts_across(const double a[3], const double b[3], double R, double &d, int &k);
 
-  // the triangles (into cand()) the sphere of radius R swept from p0 over d can touch; radius:
-  // the bead's own radius (the list's reach)
-  void candidates(BeadCache &c, const double p0[3], const double d[3], double R, double radius);
-  const std::vector<int> &cand() const { return cand_; }
   // the step p0 -> x cannot touch a triangle (the nearest of the list is out of reach): true
   bool step_is_free(const BeadCache &c, const double p0[3], const double x[3],
                     const double d[3], double radius) const;
@@ -134,8 +130,11 @@ class WallSweep {
   std::vector<double> rodbox_;   // per triangle with a rod edge: its box (lo, hi); else empty
   MeshIndex index_;
   double diag_ = 0.0;            // the diagonal of the mesh's bounding box
-  std::vector<int> cand_;
+  std::vector<int> cand_;        // the candidate triangles of the last query
   bool outside_box(int t, const double lo[3], const double hi[3]) const;
+  // the triangles (into cand_) the sphere of radius R swept from p0 over d can touch; radius:
+  // the bead's own radius (the list's reach)
+  void candidates(BeadCache &c, const double p0[3], const double d[3], double R, double radius);
 };
 
 // A rod (beads i, j) in contact at rod coordinate u with the edge point c at distance d: the

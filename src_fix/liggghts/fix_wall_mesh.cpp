@@ -462,7 +462,6 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
   if (motion.rotating()) {
     turn.motion = &motion;
     turn.t0 = step_t0;
-    turn.dt = update->dt;
     for (int r = 0; r < 3; r++)
       for (int c = 0; c < 3; c++) turn.R[r][c] = frame_R[r][c];
   }
