@@ -190,19 +190,6 @@ void WallSweep::candidates(BeadCache &bc, const double p0[3], const double d[3],
   index_.query(lo, hi, cand_);
 }
 
-bool WallSweep::step_is_free(const BeadCache &bc, const double p0[3], const double x[3],
-                             const double d[3], double radius) const
-{
-  const int count = *bc.count;
-  if (count < 0) return false;
-  double a[3], b[3];
-  sub3(p0, bc.ref, a);
-  sub3(x, bc.ref, b);
-  const double r2 = std::max(dot3(a, a), dot3(b, b));
-  const double reach = (radius * rfac + std::sqrt(r2)) * (1.0 + 1e-9);
-  return r2 <= skin * skin && dot3(d, d) <= skin * skin && (count == 0 || bc.dist[0] > reach);
-}
-
 /* ----------------------------------------------------------------------
    a bead impact on a turning wall at time tc, body position pc: the bead's velocity and spin
    become its world ones (those of the step with the changes so far) relative to the wall's

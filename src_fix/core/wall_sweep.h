@@ -10,8 +10,11 @@
 
 #include "impact.h"
 #include "trimesh.h"
+#include "vec3.h"
 #include "wall_motion.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace vf {
@@ -98,6 +101,7 @@ class WallSweep {
   bool rod_starts_across(const double a[3], const double b[3], double R, double &d, int &k);
 
   // the step p0 -> x cannot touch a triangle (the nearest of the list is out of reach): true
+  // (inline: called for every bead at every step)
   bool step_is_free(const BeadCache &c, const double p0[3], const double x[3],
                     const double d[3], double radius) const;
 
@@ -178,6 +182,19 @@ void instant_to_body(const WallMotion &m, const double R[3][3], double t, double
                      double v[3], double w[3], double *f, double *tq, double *fs);
 void instant_to_world(const WallMotion &m, const double R[3][3], double x[3], double v[3],
                       double w[3], double *f, double *tq, const double *fs);
+
+inline bool WallSweep::step_is_free(const BeadCache &bc, const double p0[3], const double x[3],
+                                    const double d[3], double radius) const
+{
+  const int count = *bc.count;
+  if (count < 0) return false;
+  double a[3], b[3];
+  sub3(p0, bc.ref, a);
+  sub3(x, bc.ref, b);
+  const double r2 = std::max(dot3(a, a), dot3(b, b));
+  const double reach = (radius * rfac + std::sqrt(r2)) * (1.0 + 1e-9);
+  return r2 <= skin * skin && dot3(d, d) <= skin * skin && (count == 0 || bc.dist[0] > reach);
+}
 
 }    // namespace vf
 
