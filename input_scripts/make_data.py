@@ -29,6 +29,17 @@ def two_fibers() -> list[fiber.Fiber]:
     return [upper, lower]
 
 
+def cantilever_twist() -> fiber.Fiber:
+    """The 1 mm cantilever of 50 rods with the twist rate of input_scripts/in.cantilever_vibration's
+    torsion mode, omega_x = 100 sin(pi x / 2L) 1/s on beads 3.. (beads 1 and 2 clamped, at rest): for
+    LIGGGHTS, whose set command has no omega (input_scripts/liggghts/in.cantilever_vibration)."""
+    f = fiber.cantilever(1e-3, 50)
+    w = np.zeros_like(f.points)
+    w[2:, 0] = 100.0 * np.sin(0.5 * np.pi * f.points[2:, 0] / 1e-3)
+    f.omega = w
+    return f
+
+
 def main() -> None:
     """Each data file twice: for atom_style bpm/sphere (NAME.data) and, for LAMMPS builds without
     the BPM package (Debian's LAMMPS 20220106), for hybrid bond sphere (NAME.hybrid.data)."""
@@ -41,6 +52,8 @@ def main() -> None:
     for name, fibers, b in files:
         fiber.write_data(HERE / f"{name}.data", fibers, box=b)
         fiber.write_data(HERE / f"{name}.hybrid.data", fibers, box=b, atom_style="hybrid bond sphere")
+    fiber.write_data(HERE / "cantilever_50_twist.hybrid.data", cantilever_twist(), box=files[1][2],
+                     atom_style="hybrid bond sphere")
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ def cli_error(capsys, argv) -> str:
     (["sweep", "--duration", "0"], "argument --duration: must be a finite number > 0, got 0"),
     (["sweep", "--duration", "nan"], "argument --duration: must be a finite number > 0, got nan"),
     (["scene", "--condition", "Z"], "argument --condition: unknown nozzle condition 'Z'"),
+    (["scene", "--engine", "liggghts", "--atom-style", "bpm"], "LIGGGHTS has no bpm/sphere"),
     (["run", "-np", "0", "in.x"], "argument -np: must be >= 1, got 0"),
     (["run", "-np", "-2", "in.x"], "argument -np: must be >= 1, got -2"),
     (["run", "missing.in"], "LAMMPS input script missing.in does not exist"),
@@ -77,6 +78,17 @@ def test_scene_refuses_a_folder_in_use(tmp_path, capsys):
     # a file is no folder
     (tmp_path / "afile").write_text("x")
     assert "exists and is not a folder" in cli_error(capsys, ["scene", "--out", str(tmp_path / "afile")])
+
+
+def test_scene_for_liggghts(tmp_path, capsys):
+    """scene --engine liggghts: hybrid beads by default, the input in LIGGGHTS's dialect and the
+    command that runs it."""
+    out = tmp_path / "lig"
+    assert cli.main(["scene", "--engine", "liggghts", "--field", "surrogate", "--out", str(out)]) == 0
+    assert "vortexfiber-liggghts -in in.nozzle" in capsys.readouterr().out
+    assert "atom_style hybrid molecular sphere" in (out / "in.nozzle").read_text()
+    info = json.loads((out / "scene.json").read_text())
+    assert info["scene"]["engine"] == "liggghts" and info["scene"]["atom_style"] == "hybrid bond sphere"
 
 
 def test_no_cfd_run_nobody_asked_for(tmp_path, capsys, monkeypatch):

@@ -12,9 +12,10 @@ import pathlib
 import numpy as np
 import pytest
 
-from vortexfiber import run
+from vortexfiber import fiber, run, scene
+from vortexfiber.reference import beam
 import channel_cantilever
-from conftest import REPO
+from conftest import REPO, make_data
 
 LIGGGHTS_LIB = pathlib.Path("/usr/lib/x86_64-linux-gnu/libliggghts.so.3")
 TOL = 1e-8
@@ -51,21 +52,47 @@ def cantilever(alpha: float):
     return case
 
 
-def bending(tmp: pathlib.Path, engine: str) -> dict:
-    """Free bending vibration, 2000 steps: the tip's y every 20 steps."""
-    if engine == "liggghts":
-        trace = tmp / "trace.dump"
+def vibration(mode: str):
+    """Free vibration of the cantilever: bending, 2000 steps, the tip's y every 20 steps; torsion, 1500
+    steps (2.3 periods), the tip's omega_x every 2 steps and the period of its zero crossings."""
+    steps, every, col = (2000, 20, 1) if mode == "bending" else (1500, 2, 2)
+
+    def case(tmp: pathlib.Path, engine: str) -> dict:
+        if engine == "liggghts":
+            trace = tmp / "trace.dump"
+
+            def read():
+                s, rows = _dump_frames(trace)
+                assert (s == np.arange(0, steps + 1, every)).all(), s
+                return _vibration_outputs(s * 6.6e-9, rows[:, 2 if mode == "bending" else 4])
+            return {"script": SCRIPTS / "liggghts" / "in.cantilever_vibration",
+                    "vars": {"mode": mode, "steps": steps, "every": every, "out": trace, "dump": tmp / "final.dump"},
+                    "read": read}
+        trace = tmp / "trace.txt"
 
         def read():
-            steps, rows = _dump_frames(trace)
-            assert (steps == np.arange(0, 2001, 20)).all(), steps
-            return {"trace": rows[:, 2]}
-        return {"script": SCRIPTS / "liggghts" / "in.cantilever_vibration",
-                "vars": {"steps": 2000, "out": trace, "dump": tmp / "final.dump"}, "read": read}
-    trace = tmp / "trace.txt"
-    return {"script": SCRIPTS / "in.cantilever_vibration",
-            "vars": {"mode": "bending", "steps": 2000, "out": trace},
-            "read": lambda: {"trace": np.loadtxt(trace, comments="#")[:, 1]}}
+            t = np.loadtxt(trace, comments="#")
+            return _vibration_outputs(t[:, 0], t[:, col])
+        return {"script": SCRIPTS / "in.cantilever_vibration",
+                "vars": {"mode": mode, "steps": steps, "every": every, "out": trace}, "read": read}
+
+    def _vibration_outputs(t, trace) -> dict:
+        out = {"trace": trace}
+        if mode == "torsion":    # the bending period takes 80000 steps: its trace's start only
+            out["period"] = [beam.zero_crossing_period(t, trace)]
+        return out
+    return case
+
+
+def test_twist_data_is_make_data_output(tmp_path):
+    """The torsion mode's data file on LIGGGHTS (its set has no omega) holds the twist rate of the
+    LAMMPS script's set command: omega_x = 100 sin(pi x / 2L) on beads 3.., the rest at rest."""
+    f = make_data().cantilever_twist()
+    made = fiber.write_data(tmp_path / "t.data", f, box=(-1e-4, 1.2e-3, -1.2e-3, 1.2e-3, -1e-4, 1e-4),
+                            atom_style="hybrid bond sphere").read_text()
+    assert made == (SCRIPTS / "data" / "cantilever_50_twist.hybrid.data").read_text()
+    assert (f.omega[:2] == 0).all() and (f.omega[:, 1:] == 0).all()
+    assert f.omega[-1, 0] == pytest.approx(100.0, rel=1e-3) and (np.diff(f.omega[2:, 0]) > 0).all()
 
 
 def channel(tmp: pathlib.Path, engine: str) -> dict:
@@ -157,10 +184,24 @@ def rotating_can(motion: str):
     return case
 
 
+def nozzle_scene(tmp: pathlib.Path, engine: str) -> dict:
+    """The nozzle scene of condition B (surrogate field, walls, drawn head) for 60 us (2013 steps, the
+    first 18 wall impacts), written for each engine's dialect and run through scene.run. Longer runs
+    part at contact events: a round-off difference decides whether a bead touches the wall in a step
+    (docs/engines.md). The fix outputs come from the log's thermo line on LIGGGHTS (6 digits): not
+    compared."""
+    sc = scene.NozzleScene(duration=6e-5, engine="liggghts" if engine == "liggghts" else "lammps")
+    files = scene.write(tmp / "scene", sc)
+    return {"run": lambda nprocs: scene.run(files, paraview=False, progress=False, engine=engine, nprocs=nprocs),
+            "read": lambda res: {"state": np.hstack([res["x"], res["v"]]),
+                                 "impacts": [res["impacts_housing"], res["impacts_spindle"], res["step"]]}}
+
+
 CASES = {
     "cantilever_small": cantilever(0.03),
     "cantilever_elastica": cantilever(2.0),
-    "bending_frequency": bending,
+    "bending_frequency": vibration("bending"),
+    "torsion_frequency": vibration("torsion"),
     "channel_cantilever": channel,
     "bead_plate_normal": bead_plate("impulse", 0.0, 1),
     "beads_plate_oblique": bead_plate("impulse", 0.5, 4),
@@ -171,6 +212,7 @@ CASES = {
     "fiber_edge_rod_hertz": fiber_edge("hertz"),
     "rotating_can": rotating_can("move rotate 0 0 0 0 0 1 period 1e-3"),
     "moving_can": rotating_can("move linear 2 1 0"),
+    "nozzle_scene": nozzle_scene,
 }
 
 _results: dict = {}
@@ -181,9 +223,12 @@ def _run(name: str, engine: str, nprocs: int, tmp_factory) -> dict:
     if key not in _results:
         tmp = tmp_factory.mktemp(f"{name}_{engine}_{nprocs}")
         case = CASES[name](tmp, engine)
-        run.run_script(case["script"], {"repo": REPO, **case["vars"]}, nprocs=nprocs, cwd=tmp,
-                       log=str(tmp / "log.lammps"), engine=engine, timeout=600)
-        _results[key] = case["read"]()
+        if "run" in case:       # a scene: run through its own Python runner
+            _results[key] = case["read"](case["run"](nprocs))
+        else:
+            run.run_script(case["script"], {"repo": REPO, **case["vars"]}, nprocs=nprocs, cwd=tmp,
+                           log=str(tmp / "log.lammps"), engine=engine, timeout=600)
+            _results[key] = case["read"]()
     return _results[key]
 
 
@@ -478,8 +523,8 @@ def test_liggghts_launcher_from_the_environment(tmp_path, monkeypatch):
     assert run._command("liggghts", 2)[-3:] == ["-np", "2", str(exe)]
 
 
-def test_scenes_refuse_the_liggghts_engine(tmp_path):
+def test_general_scenes_refuse_the_liggghts_engine(tmp_path):
     from vortexfiber import scenefile
     files = scenefile.load(REPO / "examples" / "box_fibers" / "box_fibers.toml").write(tmp_path / "scene")
-    with pytest.raises(ValueError, match="scenes are written for LAMMPS and do not run on LIGGGHTS"):
+    with pytest.raises(ValueError, match="general scenes are written for LAMMPS and do not run on LIGGGHTS"):
         files.run(engine="liggghts", progress=False)

@@ -226,6 +226,44 @@ def test_thermo_table_reads_the_last_run(tmp_path):
     assert thermo_table(log) == {}
 
 
+def test_thermo_table_names_the_columns_of_a_liggghts_log(tmp_path):
+    """LIGGGHTS heads the columns of fixes and variables without f_ and v_: thermo_table gives them
+    their names of the run's thermo_style line, as in a LAMMPS log."""
+    from vortexfiber.analysis import thermo_table
+
+    log = tmp_path / "log.liggghts"
+    log.write_text("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0)\nthermo_style custom step f_br[5] v_endy\n"
+                   "thermo_style custom step time f_br f_wall[1] v_endy\nrun 10\n"
+                   "    Step   Time   br   wall[1]   endy \n 0 0 1e-22 0 0.0045 \n 10 3e-7 2e-20 1 0.0044 \n"
+                   "Loop time of 0.1 on 1 procs for 10 steps with 106 atoms\n")
+    table = thermo_table(log)
+    assert sorted(table) == ["Step", "Time", "f_br", "f_wall[1]", "v_endy"]
+    np.testing.assert_array_equal(table["f_wall[1]"], [0, 1])
+
+
+def test_a_liggghts_scene_is_written_in_its_dialect(tmp_path):
+    """engine='liggghts': hybrid beads, LIGGGHTS commands, and the scene runs on LIGGGHTS only; a
+    LAMMPS scene refuses LIGGGHTS, a bpm/sphere scene for LIGGGHTS is refused when it is made."""
+    from vortexfiber import scene
+
+    with pytest.raises(ValueError, match="LIGGGHTS has no bpm/sphere"):
+        scene.NozzleScene(engine="liggghts", atom_style="bpm/sphere")
+    with pytest.raises(ValueError, match="engine must be one of lammps, liggghts, got 'lig'"):
+        scene.NozzleScene(engine="lig")
+    sc = scene.NozzleScene(duration=6e-5, engine="liggghts")
+    assert sc.atom_style == "hybrid bond sphere"
+    files = scene.write(tmp_path / "lig", sc)
+    text = files.input.read_text()
+    assert "atom_style hybrid molecular sphere" in text and "bond_style harmonic" in text
+    assert "$(" not in text and "vf_beads" not in text and files.log.name == "log.liggghts"
+    assert "atom_style hybrid bond sphere" in files.data.read_text().splitlines()[0]
+    with pytest.raises(ValueError, match="written for liggghts, not for engine 'pypi'"):
+        scene.run(files, engine="pypi")
+    lammps = scene.write(tmp_path / "lmp", scene.NozzleScene(duration=6e-5))
+    with pytest.raises(ValueError, match="written for lammps, not for engine 'liggghts'"):
+        scene.run(lammps, engine="liggghts")
+
+
 def test_interrupted_run_reports_what_the_dump_holds(tmp_path):
     """A run killed after 335 of its 671 steps (its dump cut inside the frame of step 402, its
     log without the end line): the analysis reports the 335 steps the dump holds and marks the

@@ -659,7 +659,20 @@ def thermo_table(log: str | pathlib.Path) -> dict[str, np.ndarray]:
             closed = pathlib.Path(tmp) / log.name
             closed.write_text(text[:text.rfind("\n") + 1] + "Loop time of (run cut)\n")
             runs = LogFile(str(closed)).runs
-    return {name: np.asarray(values, float) for name, values in runs[-1].items()}
+    table = {name: np.asarray(values, float) for name, values in runs[-1].items()}
+    if text.startswith("LIGGGHTS"):
+        table = _liggghts_names(table, text[:heads[-1].start()])
+    return table
+
+
+def _liggghts_names(table: dict[str, np.ndarray], before: str) -> dict[str, np.ndarray]:
+    """LIGGGHTS heads the thermo columns of fixes, computes and variables without their f_, c_, v_:
+    the names of the run's thermo_style line (the last one the log echoes before it) back."""
+    styles = re.findall(r"^thermo_style\s+custom\s+(.*)$", before, re.M)
+    if not styles:
+        return table
+    full = {re.sub(r"^[fcv]_", "", k): k for k in styles[-1].split()}
+    return {full.get(name, name): values for name, values in table.items()}
 
 
 def _last(thermo: dict[str, np.ndarray], column: str) -> int | None:

@@ -104,9 +104,12 @@ def main(argv: list[str] | None = None) -> int:
     p_scene.add_argument("--force", action="store_true",
                          help="use a non-empty --out: remove the older scene and run results in it first")
     p_scene.add_argument("--template", action="store_true", help="print the static in.nozzle and exit")
-    p_scene.add_argument("--atom-style", choices=("bpm", "hybrid"), default="bpm",
-                         help="beads as atom_style bpm/sphere (default) or hybrid bond sphere (runs on Debian's LAMMPS "
-                              "too: vortexfiber-lmp; docs/engines.md)")
+    p_scene.add_argument("--atom-style", choices=("bpm", "hybrid"), default=None,
+                         help="beads as atom_style bpm/sphere (default for --engine lammps) or hybrid bond sphere (runs "
+                              "on Debian's LAMMPS too: vortexfiber-lmp; the only one on LIGGGHTS; docs/engines.md)")
+    p_scene.add_argument("--engine", choices=("lammps", "liggghts"), default="lammps",
+                         help="the input's dialect: lammps (PyPI and Debian LAMMPS) or liggghts (Debian's LIGGGHTS "
+                              "3.8.0, vortexfiber-liggghts; beads hybrid; docs/engines.md)")
     p_gen = sub.add_parser("run-scene", help="write and run a general scene from a TOML scene file (docs/scene.md)")
     p_gen.add_argument("file", help="scene file (.toml)")
     p_gen.add_argument("--out", default=None, help="output folder (new or empty; default <file stem>-run)")
@@ -235,13 +238,18 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             return 0
         try:
             field = _default_field(args.field, args.condition, sub_parser)
+            if args.atom_style is None:
+                args.atom_style = "hybrid" if args.engine == "liggghts" else "bpm"
             sc = scene.NozzleScene(condition=args.condition, field_source=field, **scene.preset(args.preset),
-                                   atom_style="bpm/sphere" if args.atom_style == "bpm" else "hybrid bond sphere")
+                                   atom_style="bpm/sphere" if args.atom_style == "bpm" else "hybrid bond sphere",
+                                   engine=args.engine)
             scene.check_folder(args.out, args.force)
         except (ValueError, FileExistsError) as e:
             sub_parser.error(str(e))
         files = scene.write(args.out, sc, force=args.force)
-        lmp = "lmp" if args.atom_style == "bpm" else "lmp (or vortexfiber-lmp)"
+        lmp = {"bpm": "lmp", "hybrid": "lmp (or vortexfiber-lmp)"}[args.atom_style]
+        if args.engine == "liggghts":
+            lmp = "vortexfiber-liggghts"
         print(f"wrote {files.input}, {files.data}, {files.field}, {files.meshdir}/; run: cd {files.folder} && {lmp} -in "
               f"{files.input.name}")
         return 0

@@ -763,8 +763,8 @@ class SceneFiles:
         if engine not in vf_run.ENGINES:
             raise ValueError(f"engine must be one of {', '.join(vf_run.ENGINES)}, got {engine!r}")
         if engine == "liggghts":
-            raise ValueError("scenes are written for LAMMPS and do not run on LIGGGHTS: LIGGGHTS runs its own "
-                             "input scripts (input_scripts/liggghts/, docs/engines.md)")
+            raise ValueError("general scenes are written for LAMMPS and do not run on LIGGGHTS: LIGGGHTS runs its own "
+                             "input scripts (input_scripts/liggghts/) and the nozzle scene (scene --engine liggghts; docs/engines.md)")
         if engine == "debian" and info.get("atom_style", "bpm/sphere") == "bpm/sphere":
             raise ValueError(f"{self.input}: the scene's beads are atom_style bpm/sphere, which Debian's LAMMPS "
                              f"does not have: write the scene with atom_style = 'hybrid bond sphere'")

@@ -99,22 +99,83 @@ print "NOZZLE_SCENE_DONE steps ${nsteps} impacts $(f_wall) free end at $(v_endx:
 
 
 
-def nozzle_input(values: dict[str, object], drag_extra: str = "") -> str:
+# the same scene in the dialect of LIGGGHTS 3.8.0 (vortexfiber-liggghts; docs/engines.md): beads of
+# atom_style hybrid molecular sphere (the data file of hybrid bond sphere), zero-stiffness harmonic
+# bonds, no $(...) (equal-style variables), dump and write_dump formats for every column
+_LIGGGHTS_FLOATS = len(DUMP_COLUMNS.split()) - 3     # after id mol type
+NOZZLE_BODY_LIGGGHTS = """
+units si
+atom_style hybrid molecular sphere
+atom_modify map array sort 0 0
+boundary f m f
+read_data ${data}
+bond_style harmonic
+bond_coeff * 0.0 0.0
+communicate single cutoff ${cutoff} vel yes
+variable skin equal ${cutoff}/2
+neighbor ${skin} nsq
+
+group head id <> 1 ${nhead}
+group free subtract all head
+variable nend equal count(all)
+variable endx equal x[${nend}]
+variable endy equal y[${nend}]
+variable endz equal z[${nend}]
+variable endv equal sqrt(vx[${nend}]^2+vy[${nend}]^2+vz[${nend}]^2)
+variable drawvy equal -${vdraw}
+
+# elastic bead-rod fiber on all beads; the head beads are moved with the yarn, the rest integrated
+fix br all beadrod ${E} nu ${nu} dtcheck ${dtcheck} strain/max ${strainmax} speed/max ${vmax}
+fix draw head move linear 0.0 ${drawvy} 0.0
+fix nve free nve/sphere
+fix grav free gravity ${g} vector 0 -1 0
+NOZZLE_DRAG
+fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm model ${wallmodel} friction ${friction}
+
+dump traj all custom ${dumpevery} ${dumpfile} DUMP_COLUMNS
+dump_modify traj sort id format "%d %d %dDUMP_FLOATS"
+timestep ${dt}
+thermo_style custom step time THERMO_OUTPUTS v_endx v_endy v_endz v_endv
+thermo_modify format float %.6g norm no
+thermo ${thermoevery}
+run ${nsteps}
+write_dump all custom ${finaldump} id x y z vx vy vz omegax omegay omegaz modify sort id format "%dFINAL_FLOATS"
+variable impacts equal f_wall
+print "NOZZLE_SCENE_DONE steps ${nsteps} impacts ${impacts} free end at ${endx} ${endy} ${endz} m"
+""".replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS).replace(
+    "NOZZLE_DRAG", NOZZLE_DRAG).replace("DUMP_FLOATS", " %.9g" * _LIGGGHTS_FLOATS).replace("FINAL_FLOATS", " %.17g" * 9)
+ENGINES = ("lammps", "liggghts")   # the dialects of the nozzle input
+_LIGGGHTS_DATA = "fiber data file (atom style hybrid bond sphere), bead 1 = head, last bead = free end"
+
+
+def nozzle_input(values: dict[str, object], drag_extra: str = "", engine: str = "lammps") -> str:
     """The nozzle scene's input with ``values`` (one for each of :data:`NOZZLE_VARIABLES`) as the
     defaults of its ``index`` variables (``-var NAME VALUE`` on the lmp command line still
-    overrides them); ``drag_extra``: keywords appended to the fix cfd/drag line."""
+    overrides them); ``drag_extra``: keywords appended to the fix cfd/drag line. ``engine``:
+    "lammps" (PyPI and Debian LAMMPS) or "liggghts" (LIGGGHTS 3.8.0, beads always hybrid, no
+    ``vf_beads`` variable)."""
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
+    if engine == "liggghts":
+        run_line = "# then: cd run_B && vortexfiber-liggghts -in in.nozzle   (or -var NAME VALUE to change a default)"
+        last = "# vortexfiber-liggghts is Debian's LIGGGHTS 3.8.0 with the vortexfiber fixes (docs/engines.md)."
+    else:
+        run_line = "# then: cd run_B && lmp -in in.nozzle            (or -var NAME VALUE to change a default)"
+        last = "# The vortexfiber plug-in is autoloaded by the lmp of the installed package."
     head = [
         "# Fiber in a vortex-spinning nozzle (seed sections 2.4, 3.2; docs/nozzle_scene.md).",
         "# Written by vortexfiber.scene; make the data file, field grid and walls it reads with",
-        "#   python -m vortexfiber scene --condition B --out run_B",
-        "# then: cd run_B && lmp -in in.nozzle            (or -var NAME VALUE to change a default)",
-        "# The vortexfiber plug-in is autoloaded by the lmp of the installed package.",
+        "#   python -m vortexfiber scene --condition B --out run_B" + (" --engine liggghts" if engine == "liggghts" else ""),
+        run_line,
+        last,
     ]
-    width = max(len(f"variable {k} index {v}") for k, v in values.items())
-    for k in NOZZLE_VARIABLES:
+    names = [k for k in NOZZLE_VARIABLES if engine == "lammps" or k != "vf_beads"]
+    width = max(len(f"variable {k} index {values[k]}") for k in names)
+    for k in names:
         line = f"variable {k} index {values[k]}"
-        head.append(f"{line:<{width}}  # {NOZZLE_VARIABLES[k]}")
-    text = "\n".join(head) + "\n" + NOZZLE_BODY
+        what = NOZZLE_VARIABLES[k] if (engine, k) != ("liggghts", "data") else _LIGGGHTS_DATA
+        head.append(f"{line:<{width}}  # {what}")
+    text = "\n".join(head) + "\n" + (NOZZLE_BODY_LIGGGHTS if engine == "liggghts" else NOZZLE_BODY)
     if drag_extra.strip():
         text = text.replace(NOZZLE_DRAG, f"{NOZZLE_DRAG} {drag_extra.strip()}")
     return text

@@ -24,7 +24,7 @@ from . import fiber as vf_fiber
 from . import geometry
 from .field import AIR_DENSITY, AIR_VISCOSITY, NozzleSurrogate, from_function
 from .field.grid import Grid
-from .lmp_input import SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, nozzle_input
+from .lmp_input import ENGINES, SPEED_LIMIT, STABLE_STEP_FACTOR, STRAIN_LIMIT, nozzle_input
 from .materials import COTTON
 
 MM = 1e-3
@@ -237,8 +237,11 @@ class NozzleScene:
     # extra keywords appended to the fix cfd/drag line (e.g. a stochastic dispersion model's)
     drag_extra: str = ""
     # the beads' atom style (vortexfiber.fiber.ATOM_STYLES): "hybrid bond sphere" for LAMMPS builds
-    # without the BPM package (Debian's; docs/engines.md)
-    atom_style: str = "bpm/sphere"
+    # without the BPM package (Debian's; docs/engines.md); default bpm/sphere, on LIGGGHTS hybrid
+    atom_style: str | None = None
+    # the input's dialect: "lammps" (PyPI and Debian LAMMPS) or "liggghts" (LIGGGHTS 3.8.0,
+    # vortexfiber-liggghts; its beads are hybrid: the data file of "hybrid bond sphere")
+    engine: str = "lammps"
 
     def __post_init__(self) -> None:
         if self.nozzle is None:
@@ -256,6 +259,13 @@ class NozzleScene:
         if not self.shape_noise < 0.1 * self.rod_length:
             raise ValueError(f"shape_noise {self.shape_noise} m is not a small perturbation: keep it below a tenth "
                              f"of the rod length ({0.1 * self.rod_length:g} m)")
+        if self.engine not in ENGINES:
+            raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {self.engine!r}")
+        if self.atom_style is None:
+            self.atom_style = "hybrid bond sphere" if self.engine == "liggghts" else "bpm/sphere"
+        if self.engine == "liggghts" and self.atom_style != "hybrid bond sphere":
+            raise ValueError(f"atom_style {self.atom_style!r}: LIGGGHTS has no bpm/sphere; a scene for engine "
+                             f"'liggghts' has atom_style 'hybrid bond sphere' (the default there)")
         if self.atom_style not in vf_fiber.ATOM_STYLES:
             raise ValueError(f"atom_style must be one of {', '.join(vf_fiber.ATOM_STYLES)}, got {self.atom_style!r}")
         if not isinstance(self.drag_extra, str) or "\n" in self.drag_extra or "&" in self.drag_extra:
@@ -330,7 +340,8 @@ def default_variables() -> dict[str, object]:
                                      "dump": "nozzle.dump"})
 
 
-def template(values: dict[str, object] | None = None, drag_extra: str = "") -> str:
+def template(values: dict[str, object] | None = None, drag_extra: str = "", engine: str = "lammps") -> str:
     """The LAMMPS input of the nozzle scene (:func:`vortexfiber.lmp_input.nozzle_input`);
-    ``values`` set the defaults of its variables (those of :func:`default_variables` otherwise)."""
-    return nozzle_input({**default_variables(), **(values or {})}, drag_extra)
+    ``values`` set the defaults of its variables (those of :func:`default_variables` otherwise);
+    ``engine="liggghts"``: the input for LIGGGHTS 3.8.0."""
+    return nozzle_input({**default_variables(), **(values or {})}, drag_extra, engine)

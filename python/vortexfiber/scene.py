@@ -72,7 +72,7 @@ class SceneFiles:
 # what a scene folder holds after write, run and analysis: write(..., force=True) removes these
 # before writing a new scene, so no result of an older run stays beside it
 SCENE_OUTPUTS = ("in.nozzle", "fiber.data", "field.vtk", "scene.json", "meshes", "nozzle.dump", "log.lammps",
-                 "summary.json", "summary.txt", "plots", "paraview", "*.dump", "log.lammps*")
+                 "summary.json", "summary.txt", "plots", "paraview", "*.dump", "log.lammps*", "log.liggghts*")
 
 
 def check_folder(out: str | pathlib.Path, force: bool = False) -> pathlib.Path:
@@ -150,8 +150,9 @@ def write(out: str | pathlib.Path, scene: NozzleScene | None = None, force: bool
     files = {"data": data.name, "field": field_path.name if scene.field_file is None else str(field_path),
              "meshdir": f"meshes/{scene.condition}", "dump": "nozzle.dump"}
     inp = out / "in.nozzle"
+    log = out / ("log.liggghts" if scene.engine == "liggghts" else "log.lammps")   # each engine's default log
     variables = scene.variables(fib, files)
-    inp.write_text(template(variables, scene.drag_extra))
+    inp.write_text(template(variables, scene.drag_extra, scene.engine))
     n_held = scene.n_held(fib)
     meta = {
         "condition": scene.condition,
@@ -164,12 +165,12 @@ def write(out: str | pathlib.Path, scene: NozzleScene | None = None, force: bool
                 "dump_every": variables["dumpevery"], "thermo_every": variables["thermoevery"],
                 "stable_step_estimate": scene.stable_step},
         "field": field_info,
-        "files": {"input": inp.name, **files, "log": "log.lammps"},
+        "files": {"input": inp.name, **files, "log": log.name},
         "variables": {k: str(v) for k, v in variables.items()},
     }
     meta_path = out / "scene.json"
     meta_path.write_text(json.dumps(meta, indent=1) + "\n")
-    return SceneFiles(out, inp, data, field_path, meshdir, out / "nozzle.dump", out / "log.lammps", meta_path)
+    return SceneFiles(out, inp, data, field_path, meshdir, out / "nozzle.dump", log, meta_path)
 
 
 def _cfd_or_file_grid(scene: NozzleScene) -> tuple[Grid, str]:
@@ -204,8 +205,9 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
     ID), the wall impacts and the fix outputs. ``engine="pypi"`` on 1 rank runs it in this process
     (``vortexfiber.run.lammps_with_plugin``); on more ranks, or with ``engine="debian"`` (the
     ``vortexfiber-lmp`` launcher; the scene must be written with ``atom_style="hybrid bond
-    sphere"``, docs/engines.md), it runs ``run.run_script`` and reads the results from the log and
-    ``final.dump`` (``extra`` commands need the in-process run). With ``paraview``, the run's
+    sphere"``, docs/engines.md) or ``engine="liggghts"`` (``vortexfiber-liggghts``; the scene must be
+    written with ``engine="liggghts"``), it runs ``run.run_script`` and reads the results from the
+    log and ``final.dump`` (``extra`` commands need the in-process run). With ``paraview``, the run's
     ParaView files are written to ``paraview/`` after it (:mod:`vortexfiber.vtkout`).
     ``progress``: the progress line while it runs (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import progress as vf_progress, run as vf_run
@@ -213,9 +215,11 @@ def run(files: SceneFiles, nsteps: int | None = None, screen: bool = False, extr
     info = files.scene_info()
     if engine not in vf_run.ENGINES:
         raise ValueError(f"engine must be one of {', '.join(vf_run.ENGINES)}, got {engine!r}")
-    if engine == "liggghts":
-        raise ValueError("scenes are written for LAMMPS and do not run on LIGGGHTS: LIGGGHTS runs its own "
-                         "input scripts (input_scripts/liggghts/, docs/engines.md)")
+    written_for = info["scene"].get("engine", "lammps")
+    if (engine == "liggghts") != (written_for == "liggghts"):
+        raise ValueError(f"{files.input}: the scene is written for {written_for}, not for engine {engine!r}: write it "
+                         f"with engine='liggghts' (scene --engine liggghts) to run it on LIGGGHTS, with engine='lammps' "
+                         f"(the default) for the LAMMPS engines pypi and debian")
     if engine == "debian" and info["variables"].get("vf_beads", "bpm") != "hybrid":
         raise ValueError(f"{files.input}: the scene's beads are atom_style bpm/sphere, which Debian's LAMMPS does not "
                          f"have: write the scene with atom_style='hybrid bond sphere' (scene --atom-style hybrid)")
@@ -260,7 +264,8 @@ def _run_in_process(files: SceneFiles, nsteps, screen, extra, display) -> dict:
 
 
 def _run_script(files: SceneFiles, info: dict, nsteps, engine: str, nprocs: int, display) -> dict:
-    """The scene under ``lmp`` / ``vortexfiber-lmp`` (mpirun with several ranks); the results from
+    """The scene under ``lmp``, ``vortexfiber-lmp`` or ``vortexfiber-liggghts`` (mpirun with several
+    ranks); the results from
     the log's last thermo line and final.dump."""
     from . import run as vf_run
     from .analysis import thermo_table
