@@ -24,6 +24,7 @@
 #include "beadrod.h"
 #include "fiber_terms.h"
 #include "orientation.h"
+#include "rest_exchange.h"
 #include "rest_state.h"
 #include "stability.h"
 #include "vec3.h"
@@ -282,16 +283,7 @@ void FixBeadRod::stop_on_failure(const vf::RestFailure &f)
 }
 
 namespace {
-// a bead of a fiber with (up to two of) its bonds, on its way to the rank that captures the
-// fiber's rest state; a bead with more bonds sends the others in items without a bead
-struct FiberItem {
-  tagint fiber;         // molecule ID
-  tagint tag;           // the bead
-  tagint partner[2];    // the other atoms of its bonds
-  int nbond;            // how many of partner are set
-  int proc;             // the rank that owns the bead; -1: bonds only
-  double x[3], quat[4], radius;    // the bead's unwrapped position, orientation, radius
-};
+using vf::FiberItem;    // a bead of a fiber with its bonds (core rest_exchange.h)
 // a bead (partner 0) or a bond end, on its way to the rank of its atom ID: bond partner-tag
 // starts at a bead of molecule `fiber`
 struct MoleculeItem {
@@ -549,90 +541,38 @@ std::string FixBeadRod::capture_by_fiber(const std::vector<int> &local)
 }
 
 // rendezvous: whole fibers; orders each and returns a row (atom ID, NVAL values) per bead,
-// grouped by the rank that owns the bead (the rows of a fiber that fails stay zero)
+// grouped by the rank that owns the bead (core vf::fiber_rows)
 int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *&outbuf,
                            void *ptr)
 {
+  static_assert(NVAL == vf::REST_NVAL, "the per-bead state is the core's packed row");
   auto *fix = (FixBeadRod *) ptr;
   const auto *in = (const FiberItem *) inbuf;
   const int np = fix->comm->nprocs;
-  std::vector<int> order(n);
-  for (int k = 0; k < n; k++) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return in[a].fiber < in[b].fiber; });
+  const std::vector<int> count = vf::rows_per_owner(in, n, np);
   fix->memory->create(proclist, np, "beadrod:proclist");    // rows per owner
-  std::vector<int> offset(np, 0);
-  for (int p = 0; p < np; p++) proclist[p] = 0;
-  int nbeads = 0;
-  for (int k = 0; k < n; k++)
-    if (in[k].proc >= 0) {
-      proclist[in[k].proc]++;
-      nbeads++;
-    }
-  for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + proclist[p - 1];
-  const bigint rowbytes = (bigint) nbeads * (1 + NVAL) * sizeof(double);
+  bigint nbeads = 0;
+  for (int p = 0; p < np; p++) {
+    proclist[p] = count[p];
+    nbeads += count[p];
+  }
+  const bigint rowbytes = nbeads * vf::REST_ROW * sizeof(double);
   outbuf = (char *) fix->memory->smalloc(rowbytes, "beadrod:rows");
-  double *rows = (double *) outbuf;
-  if (rowbytes > 0) memset(outbuf, 0, rowbytes);
   const vf::MinimumImage min_image = [fix](double d[3]) {
     vf_lammps::minimum_image(fix->domain, FLERR, d);
   };
-  bigint peak = 0;
-  std::vector<vf::RestBead> beads;
-  std::vector<int64_t> bonds;
-  std::vector<int> owner;
-  for (int first = 0, last = 0; first < n; first = last) {
-    const tagint fiber = in[order[first]].fiber;
-    beads.clear();
-    bonds.clear();
-    owner.clear();
-    for (last = first; last < n && in[order[last]].fiber == fiber; last++) {
-      const FiberItem &it = in[order[last]];
-      if (it.proc >= 0) {
-        vf::RestBead b{};
-        b.tag = it.tag;
-        vf::copy3(it.x, b.x);
-        for (int k = 0; k < 4; k++) b.quat[k] = it.quat[k];
-        b.radius = it.radius;
-        beads.push_back(b);
-        owner.push_back(it.proc);
-      }
-      for (int k = 0; k < it.nbond; k++) {
-        bonds.push_back(it.tag);
-        bonds.push_back(it.partner[k]);
-      }
-    }
-    const vf::FiberChains chains = vf::order_fibers(beads, bonds, min_image);
-    peak = std::max(peak, (bigint) (chains.bytes + beads.capacity() * sizeof(vf::RestBead) +
-                                    bonds.capacity() * sizeof(int64_t) +
-                                    owner.capacity() * sizeof(int)));
-    bool ok = true;
-    if (chains.failure.code != vf::RestError::NONE) {
-      const vf::RestFailure &f = chains.failure, &g = fix->rv_failure;
-      if (g.code == vf::RestError::NONE || f.code < g.code || (f.code == g.code && f.bead < g.bead))
-        fix->rv_failure = f;
-      ok = false;
-    } else if (chains.nchains != 1) {
-      if (fix->rv_split[0] == 0 || fiber < fix->rv_split[0]) {
-        fix->rv_split[0] = fiber;
-        fix->rv_split[1] = chains.nchains;
-      }
-      ok = false;
-    } else {
-      fix->rv_nchains++;
-      fix->rv_rodmax = std::max(fix->rv_rodmax, chains.rodmax);
-      fix->rv_rodmin = std::min(fix->rv_rodmin, chains.rodmin);
-    }
-    for (int b = 0; b < (int) beads.size(); b++) {
-      double *r = rows + (bigint) (offset[owner[b]]++) * (1 + NVAL);
-      r[0] = (double) beads[b].tag;
-      if (ok) store_row(vf::rest_row(beads, chains, b, fix->rest_straight, min_image), r + 1);
-    }
-  }
-  fix->rv_bytes = (bigint) n * sizeof(FiberItem) + order.capacity() * sizeof(int) + rowbytes + peak;
+  const vf::FiberRowStats s =
+      vf::fiber_rows(in, n, np, fix->rest_straight, min_image, (double *) outbuf);
+  fix->rv_failure = s.failure;
+  fix->rv_split[0] = s.split_fiber;
+  fix->rv_split[1] = s.split_chains;
+  fix->rv_nchains = s.nchains;
+  fix->rv_rodmax = s.rodmax;
+  fix->rv_rodmin = s.rodmin;
+  fix->rv_bytes = (bigint) n * sizeof(FiberItem) + rowbytes + (bigint) s.bytes;
   fix->rv_rowbytes = rowbytes;
   flag = 2;    // new output datums
-  return nbeads;
+  return (int) nbeads;
 }
 
 /* ----------------------------------------------------------------------
