@@ -8,6 +8,7 @@ and say how to build it. The launcher look-up and the scenes' refusal of the eng
 from __future__ import annotations
 
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -423,7 +424,7 @@ run 1
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_liggghts_beadrod_cuts_fibers_as_lammps(launcher, tmp_path, nprocs):
     """A deleted bond and a deleted bead cut the cantilever into three fibers on LIGGGHTS as on the PyPI
-    build: the same log line, and the final state of the 50 beads left agrees to 1e-8 relative. Without
+    build: the same log lines (the rest state by fiber, the cuts), and the final state of the 50 beads left agrees to 1e-8 relative. Without
     the cuts (the uncut run) the pieces end far from it."""
     states, logs = {}, {}
     for engine in ("pypi", "liggghts"):
@@ -433,6 +434,7 @@ def test_liggghts_beadrod_cuts_fibers_as_lammps(launcher, tmp_path, nprocs):
         run.run_script(script, nprocs=nprocs, cwd=tmp, log=str(tmp / "log.lammps"), engine=engine, timeout=600)
         states[engine] = _final(tmp / "final.dump")
         logs[engine] = (tmp / "log.lammps").read_text()
+        assert f"fix beadrod br: rest state by fiber (molecule IDs) on {nprocs} ranks" in logs[engine], engine
         assert ("fix beadrod br: 3 rods removed (the bond of the rod between beads 10 and 11 was deleted, ...): the "
                 "fibers are cut there and keep their rest states; now 3 fibers") in logs[engine], engine
     assert states["liggghts"].shape == (50, 10) and 30 not in states["liggghts"][:, 0]
@@ -510,6 +512,105 @@ def test_liggghts_restart_continues_the_run(launcher, tmp_path, nprocs):
     go(script)
     assert _rel(_final(tmp_path / "recaptured.dump"), whole) > 1e-6
 
+
+
+# the rest-state capture on LIGGGHTS (as test_beadrod_rest_capture.py on the PyPI build): by fiber, or
+# gathered where the molecule IDs do not name the fibers; the four fibers of that test, split at x = 0, loaded
+# by forces that differ from bead to bead (LIGGGHTS's displace_atoms random stops the run)
+REST_SCRIPT = """units si
+atom_style hybrid molecular sphere
+boundary f f f
+processors * 1 1
+atom_modify map array sort 0 0
+read_data {data}
+bond_style harmonic
+bond_coeff * 0.0 0.0
+communicate single cutoff 4e-4 vel yes
+{setmol}
+fix br all beadrod 8e9 nu 0.0
+"""
+REST_RUN = """variable fx atom 2e-6*sin(1.3*id)
+variable fy atom 2e-6*cos(0.7*id)
+variable fz atom 2e-6*sin(2.1*id+0.5)
+fix load all addforce v_fx v_fy v_fz
+fix nve all nve/sphere
+timestep 2e-9
+run 200
+write_dump all custom {dump} id x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz modify sort id format "%d""" \
+    + " %.17g" * 15 + """"
+"""
+
+
+def _rest_fibers():
+    from test_beadrod_rest_capture import FIBERS
+    return [FIBERS[n]().translated((0, 0, 1e-3 * k - 1.5e-3)) for k, n in enumerate(FIBERS)]
+
+
+def _rest_capture(log: str) -> str:
+    """"fiber" or the reason of the gathered capture, from the log line of the PyPI build."""
+    m = re.search(r"fix beadrod br: rest state (by fiber \(molecule IDs\)|gathered on every rank \((.*)\)) "
+                  r"on (\d) ranks in \S+ s, buffers of at most \S+ MB per rank", log)
+    assert m, log
+    return "fiber" if m.group(1).startswith("by fiber") else m.group(2)
+
+
+def _rest_run(tmp: pathlib.Path, nprocs: int, setmol: str = "", data_text=None, check: bool = True):
+    data = fiber.write_data(tmp / "four.data", _rest_fibers(), box=(-3e-3, 3e-3) * 3, atom_style="hybrid bond sphere")
+    if data_text:
+        data.write_text(data_text(data.read_text()))
+    tag = f"{nprocs}_{abs(hash(setmol)) % 10**8}"
+    dump, log = tmp / f"{tag}.dump", tmp / f"{tag}.log"
+    script = tmp / f"in.{tag}"
+    script.write_text(REST_SCRIPT.format(data=data, setmol=setmol) + ("" if data_text else REST_RUN.format(dump=dump)))
+    proc = run.run_script(script, nprocs=nprocs, cwd=tmp, log=str(log), engine="liggghts", check=check, timeout=600)
+    if not check:
+        return proc
+    return _final(dump), log.read_text()
+
+
+@needs_liggghts
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_liggghts_rest_state_by_fiber_and_gathered(launcher, tmp_path, nprocs):
+    """The data file's molecule IDs name the fibers: the rest state is captured by fiber; molecule IDs
+    that do not (all 0, one ID on four chains, a fiber of two IDs) fall back to the gathered capture with
+    the reason in the log, and the perturbed run ends in the same state, bit for bit; 1 and 2 ranks agree
+    to 1e-14 relative."""
+    ref, log = _rest_run(tmp_path, nprocs)
+    assert _rest_capture(log) == "fiber"
+    assert f"on {nprocs} ranks" in log and "fix beadrod: 4 fibers" in log
+    if nprocs == 2:
+        assert "2 by 1 by 1 MPI processor grid" in log
+    assert np.abs(ref[:, 4:7]).max() > 1e-3    # the perturbed fibers move
+    for setmol, why in (("set atom * mol 0", "bead 1 has molecule ID 0"),
+                        ("set atom * mol 1", "molecule 1 holds 4 chains"),
+                        ("set atom 5*6 mol 3", "the bond between beads 4 and 5 joins molecules 1 and 3")):
+        got, log = _rest_run(tmp_path, nprocs, setmol)
+        assert _rest_capture(log) == why
+        assert (got == ref).all(), (setmol, _rel(got, ref))
+    if nprocs == 2:
+        (tmp_path / "one").mkdir()
+        one, _ = _rest_run(tmp_path / "one", 1)
+        r = _rel(ref[:, 1:], one[:, 1:])
+        print(f"rest state on 2 ranks against 1 rank: relative difference {r:.3g}")
+        assert r <= 1e-14
+
+
+@needs_liggghts
+@pytest.mark.parametrize("case", ["branch", "ring"])
+@pytest.mark.parametrize("setmol", ["", "set atom * mol 0"])
+def test_liggghts_rest_state_errors_on_two_ranks(launcher, tmp_path, case, setmol):
+    """A branched fiber or a ring stops the run on 2 ranks with the message of the PyPI build, by fiber and
+    gathered."""
+    from test_beadrod_rest_capture import ERRORS
+    _, extra, message = ERRORS[case]
+    pair = extra.split()[2:]    # in the first fiber (beads 1-11)
+
+    def edit(text):
+        n = int(re.search(r"(\d+) bonds", text).group(1))
+        return text.replace(f"{n} bonds", f"{n + 1} bonds").rstrip() + f"\n{n + 1} 1 {pair[0]} {pair[1]}\n"
+    proc = _rest_run(tmp_path, 2, setmol, data_text=edit, check=False)
+    assert proc.returncode != 0
+    assert message in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-2000:]
 
 def test_liggghts_launcher_from_the_environment(tmp_path, monkeypatch):
     monkeypatch.setenv("VORTEXFIBER_LIGGGHTS", str(tmp_path / "nowhere"))

@@ -4,8 +4,11 @@
    As on LAMMPS: every rod, bending triplet and bead alignment is computed once, by the owner
    of its first (rod) or central bead (vf::bead_terms); contributions to ghost beads come back
    to their owners by a reverse communication, one slot per computing bead, so the sums have
-   the same order on any number of ranks. The rest state is gathered on every rank (LIGGGHTS
-   has no rendezvous communication).
+   the same order on any number of ranks. The rest state is captured by fiber (each molecule at
+   one rank, core vf::fiber_rows) and the topology checked pair by pair, both through a small
+   all-to-all exchange of plain MPI (LIGGGHTS has no Comm::rendezvous), so no rank holds the
+   whole group; the rest state is gathered on every rank only where the molecule IDs do not
+   name the fibers.
 ------------------------------------------------------------------------- */
 
 #include "fix_beadrod.h"
@@ -23,11 +26,13 @@
 #include "beadrod.h"
 #include "fiber_terms.h"
 #include "orientation.h"
+#include "rest_exchange.h"
 #include "rest_state.h"
 #include "stability.h"
 #include "vec3.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -63,6 +68,78 @@ template <class T> std::vector<T> allgather(MPI_Comm world, const std::vector<T>
   if (offset) *offset = displs[me];
   return out;
 }
+
+// items grouped by destination rank (count[p] for rank p) to their ranks: what this rank gets,
+// in rank order (MPI_Alltoall of the counts, MPI_Alltoallv of the items as bytes)
+template <class T>
+std::vector<T> all_to_all(MPI_Comm world, const std::vector<T> &items, const std::vector<int> &count)
+{
+  int np;
+  MPI_Comm_size(world, &np);
+  std::vector<int> rcount(np), sdispl(np, 0), rdispl(np, 0);
+  MPI_Alltoall(const_cast<int *>(count.data()), 1, MPI_INT, rcount.data(), 1, MPI_INT, world);
+  for (int p = 1; p < np; p++) {
+    sdispl[p] = sdispl[p - 1] + count[p - 1];
+    rdispl[p] = rdispl[p - 1] + rcount[p - 1];
+  }
+  MPI_Datatype item;
+  MPI_Type_contiguous((int) sizeof(T), MPI_BYTE, &item);
+  MPI_Type_commit(&item);
+  std::vector<T> out(rdispl[np - 1] + rcount[np - 1]);
+  MPI_Alltoallv(const_cast<T *>(items.data()), const_cast<int *>(count.data()), sdispl.data(),
+                item, out.data(), rcount.data(), rdispl.data(), item, world);
+  MPI_Type_free(&item);
+  return out;
+}
+
+// items grouped by their destination ranks procs (stable); count: items per rank
+template <class T>
+std::vector<T> by_rank(const std::vector<T> &items, const std::vector<int> &procs, int np,
+                       std::vector<int> &count)
+{
+  count.assign(np, 0);
+  for (int p : procs) count[p]++;
+  std::vector<int> offset(np, 0);
+  for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + count[p - 1];
+  std::vector<T> out(items.size());
+  for (size_t k = 0; k < items.size(); k++) out[offset[procs[k]]++] = items[k];
+  return out;
+}
+
+// Items (grouped by destination, count per rank) to their ranks, where work(got, out, outcount)
+// makes the output (grouped by owner, outcount per rank); the output back to its owners. The
+// items received are freed before the output travels. bytes: the peak at the rendezvous rank
+// (items received, output, and the extra that work reports).
+template <class T, class R, class F>
+std::vector<R> rendezvous(MPI_Comm world, const std::vector<T> &items, const std::vector<int> &count,
+                          F work, size_t &bytes)
+{
+  std::vector<T> got = all_to_all(world, items, count);
+  std::vector<R> out;
+  std::vector<int> outcount;
+  const size_t extra = work(got, out, outcount);
+  bytes = got.capacity() * sizeof(T) + out.capacity() * sizeof(R) + extra;
+  std::vector<T>().swap(got);
+  std::vector<R> back = all_to_all(world, out, outcount);
+  bytes = std::max(bytes, out.capacity() * sizeof(R) + back.capacity() * sizeof(R));
+  return back;
+}
+
+// a row of the rest state on its way to the bead's owner (core rest_exchange.h)
+struct Row {
+  double v[vf::REST_ROW];
+};
+// a bead (partner 0) or a bond end on its way to the rank of its atom ID: bond partner-tag
+// starts at a bead of molecule `fiber`
+struct MoleculeItem {
+  int64_t tag, fiber, partner;
+};
+// a rod (seen from its bead a or b) or a bond between beads a < b, on its way to the rank of a
+struct LinkItem {
+  int64_t a, b;
+  int kind;    // vf::ROD_A, vf::ROD_B or vf::BOND
+  int proc;    // the rank that holds it
+};
 
 void store_row(const vf::RestRow &r, double *row)
 {
@@ -244,13 +321,17 @@ void FixBeadRod::post_integrate()
 }
 
 /* ----------------------------------------------------------------------
-   Rest state (core rest_state.h): every rank gathers the group's beads and bonds, orders the
-   fibers and keeps the rows of its own beads. The same rows as the LAMMPS fix, bit for bit.
+   Rest state (core rest_state.h, rest_exchange.h), as on LAMMPS. By fiber: every fiber
+   (molecule ID) goes to one rank (ID mod nprocs, by all_to_all), which orders it and returns
+   each bead's row to the bead's owner, so the memory per rank scales with the beads per rank.
+   When the molecule IDs do not name the fibers (0, a bond between two molecules, a molecule of
+   two chains), every rank gathers the whole group instead and keeps its own beads' rows. Either
+   gives the same rows as the LAMMPS fix, bit for bit.
 ------------------------------------------------------------------------- */
 
 void FixBeadRod::capture_rest_state()
 {
-  const int *tag = atom->tag;
+  const double start = MPI_Wtime();
   std::vector<int> local;
   for (int i = 0; i < atom->nlocal; i++) {
     for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
@@ -261,6 +342,222 @@ void FixBeadRod::capture_rest_state()
   if (nall == 0)
     vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod group ") + group->names[igroup] +
                                      " has no atoms");
+  capture_base = capture_peak = local.capacity() * sizeof(int);
+
+  std::string why = molecules_are_fibers(local);
+  if (why.empty()) why = capture_by_fiber(local);
+  if (!why.empty()) capture_gathered(local);
+
+  double bytes = (double) capture_peak, bytes_max = 0.0, t = MPI_Wtime() - start, t_max = 0.0;
+  MPI_Allreduce(&bytes, &bytes_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&t, &t_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  natoms_known = atom->natoms;
+  nbonds_known = atom->nbonds;
+  vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": rest state " +
+                            (why.empty() ? "by fiber (molecule IDs)"
+                                         : "gathered on every rank (" + why + ")") +
+                            " on " + num(comm->nprocs) + " ranks in " + num(t_max, 3) +
+                            " s, buffers of at most " + num(bytes_max / 1048576.0, 3) +
+                            " MB per rank\n");
+  vf_liggghts::log(lmp, "fix beadrod: " + num(nfibers) + " fibers, " + num((long long) nall) +
+                            " beads, rest state " + (rest_straight ? "straight" : "geometry") +
+                            ", E = " + num(youngs) + " G = " + num(shear) + "\n");
+}
+
+// the peak memory of the rest-state capture: its local buffers and those of one step
+void FixBeadRod::note_bytes(bigint step)
+{
+  capture_peak = std::max(capture_peak, capture_base + step);
+}
+
+// the values of the rank with the smallest key (HUGE_VAL: none) on every rank; whether any had one
+bool FixBeadRod::first_over_ranks(double key, long long vals[4])
+{
+  struct {
+    double key;
+    int rank;
+  } in{key, comm->me}, out{};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  if (out.key == HUGE_VAL) return false;
+  MPI_Bcast(vals, 4, MPI_LONG_LONG, out.rank, world);
+  return true;
+}
+
+// the first failure of the rest state over the ranks (by RestError, then atom ID): stops the run
+void FixBeadRod::stop_on_failure(const vf::RestFailure &f)
+{
+  int code = (int) f.code, first = 0;
+  if (f.code == vf::RestError::NONE) code = INT_MAX;
+  MPI_Allreduce(&code, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == INT_MAX) return;
+  long long v[4] = {(long long) f.code, f.bead, f.a, f.b};
+  first_over_ranks(code == first ? (double) f.bead : HUGE_VAL, v);
+  const vf::RestFailure g{(vf::RestError) v[0], v[1], v[2], v[3]};
+  vf_liggghts::all(lmp, FLERR, "Fix beadrod " + vf::rest_error_text(g, group->names[igroup]));
+}
+
+/* ----------------------------------------------------------------------
+   Whether the molecule IDs name the fibers: every bead has one (> 0) and no bond joins beads of
+   two molecules (checked at the rank of the bond's second atom ID). Returns why not, or ""
+   (collective).
+------------------------------------------------------------------------- */
+
+std::string FixBeadRod::molecules_are_fibers(const std::vector<int> &local)
+{
+  if (!atom->molecule_flag) return "the atom style has no molecule IDs";
+  const int *mol = atom->molecule, *tag = atom->tag;
+  long long v[4] = {0, 0, 0, 0};
+  double key = HUGE_VAL;
+  for (int i : local)
+    if (mol[i] <= 0 && tag[i] < key) {
+      key = (double) tag[i];
+      v[0] = tag[i];
+      v[1] = mol[i];
+    }
+  if (first_over_ranks(key, v))
+    return "bead " + num(v[0]) + " has molecule ID " + num(v[1]);
+
+  const int np = comm->nprocs;
+  std::vector<MoleculeItem> items;
+  std::vector<int> procs, count;
+  for (int i : local) {
+    items.push_back({tag[i], mol[i], 0});
+    procs.push_back(tag[i] % np);
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      const int j = atom->bond_atom[i][m];
+      items.push_back({j, mol[i], tag[i]});
+      procs.push_back(j % np);
+    }
+  }
+  items = by_rank(items, procs, np, count);
+  const size_t sent = 2 * items.capacity() * sizeof(MoleculeItem) + procs.capacity() * sizeof(int);
+  std::vector<int>().swap(procs);
+  long long conflict[4] = {0, 0, 0, 0};
+  // at the rank of the atom IDs: the beads there and the bonds that end there; notes the bond
+  // joining two molecules with the lowest first bead
+  auto check = [&](const std::vector<MoleculeItem> &in, std::vector<MoleculeItem> &,
+                   std::vector<int> &outcount) -> size_t {
+    outcount.assign(np, 0);    // nothing goes back
+    std::vector<std::pair<int64_t, int64_t>> molecule;    // (atom ID, molecule ID)
+    for (const auto &it : in)
+      if (it.partner == 0) molecule.emplace_back(it.tag, it.fiber);
+    std::sort(molecule.begin(), molecule.end());
+    for (const auto &it : in) {
+      if (it.partner == 0) continue;
+      auto m = std::lower_bound(molecule.begin(), molecule.end(),
+                                std::pair<int64_t, int64_t>{it.tag, INT64_MIN});
+      if (m == molecule.end() || m->first != it.tag || m->second == it.fiber) continue;
+      const int64_t a = std::min(it.tag, it.partner), b = std::max(it.tag, it.partner);
+      if (conflict[0] == 0 || a < conflict[0]) {
+        const bool fwd = a == it.partner;    // molecule of a first
+        conflict[0] = a;
+        conflict[1] = b;
+        conflict[2] = fwd ? it.fiber : m->second;
+        conflict[3] = fwd ? m->second : it.fiber;
+      }
+    }
+    return molecule.capacity() * sizeof(molecule[0]);
+  };
+  size_t bytes = 0;
+  rendezvous<MoleculeItem, MoleculeItem>(world, items, count, check, bytes);
+  note_bytes(sent + bytes);
+  key = conflict[0] > 0 ? (double) conflict[0] : HUGE_VAL;
+  std::copy(conflict, conflict + 4, v);
+  if (first_over_ranks(key, v))
+    return "the bond between beads " + num(v[0]) + " and " + num(v[1]) + " joins molecules " +
+           num(v[2]) + " and " + num(v[3]);
+  return "";
+}
+
+/* ----------------------------------------------------------------------
+   By fiber: beads and bonds to the rank of their molecule, rows back to the beads' owners (core
+   vf::fiber_rows at the molecule's rank). Returns why the molecule IDs do not name the fibers
+   after all (a molecule of two chains), or "" with the rows filled in. Errors of the fibers stop
+   the run.
+------------------------------------------------------------------------- */
+
+std::string FixBeadRod::capture_by_fiber(const std::vector<int> &local)
+{
+  const int *mol = atom->molecule, *tag = atom->tag;
+  const int np = comm->nprocs;
+  std::vector<vf::FiberItem> items;
+  for (int i : local) {    // a bead with more than two bonds sends the others in bond-only items
+    vf::FiberItem it{};
+    it.fiber = mol[i];
+    it.tag = tag[i];
+    it.proc = comm->me;
+    domain->unmap(atom->x[i], atom->image[i], it.x);
+    for (int k = 0; k < 4; k++) it.quat[k] = orient[i][k];
+    it.radius = atom->radius[i];
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
+      if (it.nbond == 2) {
+        items.push_back(it);
+        it.proc = -1;
+        it.nbond = 0;
+      }
+      it.partner[it.nbond++] = atom->bond_atom[i][m];
+    }
+    items.push_back(it);
+  }
+  std::vector<int> procs(items.size()), count;
+  for (size_t k = 0; k < items.size(); k++) procs[k] = (int) (items[k].fiber % np);
+  items = by_rank(items, procs, np, count);
+  std::vector<int>().swap(procs);
+
+  vf::FiberRowStats stats;
+  Domain *dom = domain;
+  const vf::MinimumImage min_image = [dom](double d[3]) { dom->minimum_image(d); };
+  auto rows_of = [&](const std::vector<vf::FiberItem> &in, std::vector<Row> &out,
+                     std::vector<int> &outcount) -> size_t {
+    outcount = vf::rows_per_owner(in.data(), (int) in.size(), np);
+    size_t nbeads = 0;
+    for (int c : outcount) nbeads += c;
+    out.resize(nbeads);
+    stats = vf::fiber_rows(in.data(), (int) in.size(), np, rest_straight, min_image,
+                           nbeads ? out[0].v : nullptr);
+    return stats.bytes;
+  };
+  size_t bytes = 0;
+  const std::vector<Row> rows =
+      rendezvous<vf::FiberItem, Row>(world, items, count, rows_of, bytes);
+  note_bytes(items.capacity() * sizeof(vf::FiberItem) + bytes);
+  std::vector<vf::FiberItem>().swap(items);
+
+  long long v[4] = {stats.split_fiber, stats.split_chains, 0, 0};
+  if (first_over_ranks(stats.split_fiber > 0 ? (double) stats.split_fiber : HUGE_VAL, v))
+    return "molecule " + num(v[0]) + " holds " + num(v[1]) + " chains";
+  stop_on_failure(stats.failure);
+
+  std::vector<std::pair<int64_t, int>> owner(local.size());    // (atom ID, local index)
+  for (size_t b = 0; b < local.size(); b++) owner[b] = {tag[local[b]], local[b]};
+  std::sort(owner.begin(), owner.end());
+  for (const Row &r : rows) {
+    const int64_t t = (int64_t) r.v[0];
+    auto it = std::lower_bound(owner.begin(), owner.end(), std::pair<int64_t, int>{t, -1});
+    if (it == owner.end() || it->first != t)
+      vf_liggghts::one(lmp, FLERR, std::string("Fix beadrod ") + id + ": rest state of bead " +
+                                       num((long long) t) + " came to the wrong rank");
+    std::copy(r.v + 1, r.v + vf::REST_ROW, bead[it->second]);
+  }
+  if (rows.size() != local.size())
+    vf_liggghts::one(lmp, FLERR, std::string("Fix beadrod ") + id + ": " +
+                                     num((long long) (local.size() - rows.size())) + " of " +
+                                     num((long long) local.size()) + " beads got no rest state");
+  MPI_Allreduce(&stats.nchains, &nfibers, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&stats.rodmax, &rodmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&stats.rodmin, &rodmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  return "";
+}
+
+/* ----------------------------------------------------------------------
+   Gathered: every rank holds the whole group's beads and bonds and keeps its own beads' rows
+------------------------------------------------------------------------- */
+
+void FixBeadRod::capture_gathered(const std::vector<int> &local)
+{
+  const int *tag = atom->tag;
   std::vector<vf::RestBead> mine;
   std::vector<int64_t> bonds;
   for (int i : local) {
@@ -282,22 +579,16 @@ void FixBeadRod::capture_rest_state()
   Domain *dom = domain;
   const vf::MinimumImage min_image = [dom](double d[3]) { dom->minimum_image(d); };
   const vf::FiberChains chains = vf::order_fibers(all, allbonds, min_image);
-  if (chains.failure.code != vf::RestError::NONE)    // the same on every rank
-    vf_liggghts::all(lmp, FLERR, "Fix beadrod " + vf::rest_error_text(chains.failure,
-                                                                      group->names[igroup]));
+  note_bytes(mine.capacity() * sizeof(vf::RestBead) + bonds.capacity() * sizeof(int64_t) +
+             all.capacity() * sizeof(vf::RestBead) + allbonds.capacity() * sizeof(int64_t) +
+             chains.bytes);
+  stop_on_failure(chains.failure);
   for (size_t b = 0; b < local.size(); b++)
     store_row(vf::rest_row(all, chains, offset + (int) b, rest_straight, min_image),
               bead[local[b]]);
   nfibers = chains.nchains;
   rodmax = chains.rodmax;
   rodmin = chains.rodmin;
-  natoms_known = atom->natoms;
-  nbonds_known = atom->nbonds;
-  vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": rest state gathered on every rank (" +
-                            num(comm->nprocs) + " ranks): " + num(nfibers) + " fibers, " +
-                            num((long long) nall) + " beads, rest state " +
-                            (rest_straight ? "straight" : "geometry") + ", E = " + num(youngs) +
-                            " G = " + num(shear) + "\n");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -339,22 +630,22 @@ void FixBeadRod::init()
    The fibers must still be the chains whose rest state the fix holds, as on LAMMPS: a rod
    whose partner bead is gone (deleted, lost, out of the group) or whose bond was deleted is
    removed and the fiber is cut there (core vf::cut_rod); a new bond between beads stops the
-   run. Every rod as seen from each of its beads and every bond between two beads of the group
-   is gathered on every rank (as the rest state: LIGGGHTS has no rendezvous communication), so
-   every rank finds the same changes. Returns whether rods were removed.
+   run. Checked pair by pair at the rank of the pair's first atom ID (all_to_all), so no rank
+   holds the whole group. Returns whether rods were removed.
 ------------------------------------------------------------------------- */
 
 bool FixBeadRod::check_topology()
 {
-  struct Link {
-    int64_t a, b;
-    int holder;    // vf::ROD_A, vf::ROD_B or vf::BOND
-  };
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *tag = atom->tag;
-  std::vector<Link> mine;
+  const int np = comm->nprocs;
+  // every rod as seen from each of its beads, and every bond between two beads of the group
+  std::vector<LinkItem> items;
+  std::vector<int> procs, count;
   auto add = [&](int64_t t, int64_t u, int low, int high) {
-    mine.push_back({std::min(t, u), std::max(t, u), t < u ? low : high});
+    const int64_t a = std::min(t, u), b = std::max(t, u);
+    items.push_back({a, b, t == a ? low : high, comm->me});
+    procs.push_back((int) (a % np));
   };
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -366,61 +657,87 @@ bool FixBeadRod::check_topology()
       if (j >= 0 && (mask[j] & groupbit)) add(tag[i], atom->bond_atom[i][m], vf::BOND, vf::BOND);
     }
   }
-  std::vector<Link> all = allgather(world, mine, nullptr);
-  std::vector<Link>().swap(mine);
-  std::sort(all.begin(), all.end(), [](const Link &x, const Link &y) {
-    return x.a < y.a || (x.a == y.a && x.b < y.b);
-  });
-  std::vector<std::pair<int64_t, int64_t>> cut;    // pairs in increasing order
-  int64_t first_gone = -1;                          // of the first cut (0: bond deleted)
-  for (size_t first = 0, last = 0; first < all.size(); first = last) {
-    int holders = 0;
-    for (last = first; last < all.size() && all[last].a == all[first].a &&
-         all[last].b == all[first].b; last++)
-      holders |= all[last].holder;
-    const vf::LinkFate fate = vf::link_fate(holders);
-    if (fate == vf::LinkFate::INTACT) continue;
-    if (fate == vf::LinkFate::NEW_BOND)
-      vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + ": a new bond joins beads " +
-                       num((long long) all[first].a) + " and " + num((long long) all[first].b) +
-                       " since the rest state was captured, and a new rod has no rest state: "
-                       "unfix the fix and define it again to capture a new one");
-    if (cut.empty())
-      first_gone = fate == vf::LinkFate::A_GONE ? all[first].a
-                 : fate == vf::LinkFate::B_GONE ? all[first].b : 0;
-    cut.emplace_back(all[first].a, all[first].b);
-  }
+  items = by_rank(items, procs, np, count);
+  std::vector<int>().swap(procs);
+  long long newbond[4] = {0, 0, 0, 0}, first[4] = {0, 0, 0, 0};    // first cut: a, b, gone
+  int ncut_here = 0;
+  // at the rank of the pairs' first atom IDs: a rod stays when both its beads hold it and a
+  // bond joins them; a bond without a rod is new. The rods to cut go back to their holders.
+  auto links = [&](std::vector<LinkItem> &in, std::vector<LinkItem> &out,
+                   std::vector<int> &outcount) -> size_t {
+    std::sort(in.begin(), in.end(), [](const LinkItem &x, const LinkItem &y) {
+      return x.a < y.a || (x.a == y.a && x.b < y.b);
+    });
+    std::vector<LinkItem> back;
+    std::vector<int> dest;
+    for (size_t lo = 0, hi = 0; lo < in.size(); lo = hi) {
+      const int64_t a = in[lo].a, b = in[lo].b;
+      int holders = 0;
+      for (hi = lo; hi < in.size() && in[hi].a == a && in[hi].b == b; hi++) holders |= in[hi].kind;
+      const vf::LinkFate fate = vf::link_fate(holders);
+      if (fate == vf::LinkFate::INTACT) continue;
+      if (fate == vf::LinkFate::NEW_BOND) {
+        if (newbond[0] == 0) {    // pairs in increasing order
+          newbond[0] = a;
+          newbond[1] = b;
+        }
+        continue;
+      }
+      if (ncut_here++ == 0) {
+        first[0] = a;
+        first[1] = b;
+        first[2] = fate == vf::LinkFate::A_GONE ? a : fate == vf::LinkFate::B_GONE ? b : 0;
+      }
+      for (size_t k = lo; k < hi; k++)
+        if (in[k].kind != vf::BOND) {
+          back.push_back({a, b, 0, in[k].proc});
+          dest.push_back(in[k].proc);
+        }
+    }
+    out = by_rank(back, dest, np, outcount);
+    return 0;
+  };
+  size_t bytes = 0;
+  const std::vector<LinkItem> cuts = rendezvous<LinkItem, LinkItem>(world, items, count, links, bytes);
+  std::vector<LinkItem>().swap(items);
   natoms_known = atom->natoms;
   nbonds_known = atom->nbonds;
-  if (cut.empty()) return false;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    for (int side : {PREV, NEXT}) {
-      const int64_t u = (int64_t) bead[i][side];
-      if (u == 0) continue;
-      const std::pair<int64_t, int64_t> pair(std::min<int64_t>(tag[i], u), std::max<int64_t>(tag[i], u));
-      if (std::binary_search(cut.begin(), cut.end(), pair)) {
-        vf::RestRow r = load_row(bead[i]);
-        vf::cut_rod(r, side == NEXT);
-        store_row(r, bead[i]);
-      }
+
+  long long v[4];
+  std::copy(newbond, newbond + 4, v);
+  if (first_over_ranks(newbond[0] > 0 ? (double) newbond[0] : HUGE_VAL, v))
+    vf_liggghts::all(lmp, FLERR, std::string("Fix beadrod ") + id + ": a new bond joins beads " +
+                     num(v[0]) + " and " + num(v[1]) + " since the rest state was captured, and "
+                     "a new rod has no rest state: unfix the fix and define it again to capture "
+                     "a new one");
+  int ncut = 0;
+  MPI_Allreduce(&ncut_here, &ncut, 1, MPI_INT, MPI_SUM, world);
+  if (ncut == 0) return false;
+  for (const LinkItem &c : cuts)
+    for (int64_t t : {c.a, c.b}) {
+      const int i = atom->map((int) t);
+      if (i < 0 || i >= nlocal || !(mask[i] & groupbit)) continue;
+      const int64_t u = t == c.a ? c.b : c.a;
+      for (int side : {PREV, NEXT})
+        if ((int64_t) bead[i][side] == u) {
+          vf::RestRow r = load_row(bead[i]);
+          vf::cut_rod(r, side == NEXT);
+          store_row(r, bead[i]);
+        }
     }
-  }
-  const int64_t a = cut[0].first, b = cut[0].second;
-  const std::string what = first_gone == 0
-      ? "the bond of the rod between beads " + num((long long) a) + " and " + num((long long) b) +
-            " was deleted"
-      : "bead " + num((long long) first_gone) + ", the rod partner of bead " +
-            num((long long) (first_gone == a ? b : a)) + ", is gone (deleted, lost or removed "
-            "from group " + group->names[igroup] + ")";
+  std::copy(first, first + 4, v);
+  first_over_ranks(first[0] > 0 ? (double) first[0] : HUGE_VAL, v);
+  const std::string what = v[2] == 0
+      ? "the bond of the rod between beads " + num(v[0]) + " and " + num(v[1]) + " was deleted"
+      : "bead " + num(v[2]) + ", the rod partner of bead " + num(v[2] == v[0] ? v[1] : v[0]) +
+            ", is gone (deleted, lost or removed from group " + group->names[igroup] + ")";
   int n = 0;
   for (int i = 0; i < nlocal; i++)
     if ((mask[i] & groupbit) && bead[i][PREV] == 0.0 && bead[i][NEXT] != 0.0) n++;
   MPI_Allreduce(&n, &nfibers, 1, MPI_INT, MPI_SUM, world);
-  vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": " + num((int) cut.size()) +
-                            " rods removed (" + what + (cut.size() > 1 ? ", ..." : "") +
-                            "): the fibers are cut there and keep their rest states; now " +
-                            num(nfibers) + " fibers\n");
+  vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": " + num(ncut) + " rods removed (" +
+                            what + (ncut > 1 ? ", ..." : "") + "): the fibers are cut there and " +
+                            "keep their rest states; now " + num(nfibers) + " fibers\n");
   checked = 0;    // the time-step check is redone
   return true;
 }

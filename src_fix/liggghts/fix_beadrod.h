@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    vortexfiber: fix beadrod on LIGGGHTS 3.8.0 (docs/engines.md). The same fiber as the LAMMPS
-   fix (physics in src_fix/core/); this class is the LIGGGHTS glue: the rest state is gathered
-   on every rank, the bead orientations are carried by the fix (the sphere atoms of LIGGGHTS
+   fix (physics in src_fix/core/); this class is the LIGGGHTS glue: the rest state is captured
+   by fiber (else gathered) as on LAMMPS, the bead orientations are carried by the fix (the sphere atoms of LIGGGHTS
    have no quaternion), fibers are cut where beads or bonds go (as on LAMMPS).
 ------------------------------------------------------------------------- */
 
@@ -12,6 +12,7 @@
 #define VF_LIGGGHTS_FIX_BEADROD_H
 
 #include "fix.h"
+#include "rest_state.h"
 #include "stability.h"
 
 #include <string>
@@ -84,6 +85,13 @@ class FixBeadRod : public Fix {
 
   void set_orient_identity(int i);
   void capture_rest_state();
+  std::string molecules_are_fibers(const std::vector<int> &local);
+  std::string capture_by_fiber(const std::vector<int> &local);
+  void capture_gathered(const std::vector<int> &local);
+  void stop_on_failure(const vf::RestFailure &f);
+  bool first_over_ranks(double key, long long vals[4]);
+  void note_bytes(bigint step);
+  bigint capture_base, capture_peak;    // memory of the rest-state capture on this rank
   bool check_topology();
   void grow_buffers(int nall);
   void evaluate();
