@@ -4,9 +4,10 @@ whole group; forced here by `set atom * mol 0`), for straight fibers of 106 bead
 MPI ranks. Prints a Markdown table: the fix's own count of its capture buffers (largest over
 the ranks), the rise of rank 0's peak resident set size across the fix command (`info memory`
 before and after; 0 when the capture stays below the peak of read_data) and the capture's wall
-time (largest over the ranks).
+time (largest over the ranks). --engine liggghts: the same on Debian's LIGGGHTS 3.8.0
+(vortexfiber-liggghts, atom_style hybrid molecular sphere; it has no `info memory`: no RSS column).
 
-    python benchmarks/bench_rest_state.py [--beads 1e4 1e6] [--nprocs 1 2]
+    python benchmarks/bench_rest_state.py [--beads 1e4 1e6] [--nprocs 1 2] [--engine pypi|liggghts]
 """
 from __future__ import annotations
 
@@ -36,11 +37,24 @@ fix br all beadrod 8e9 nu 0.0
 info memory out log
 """
 
+LIGGGHTS_SCRIPT = """
+units si
+atom_style hybrid molecular sphere
+boundary f f f
+atom_modify map array sort 0 0
+read_data {data}
+bond_style harmonic
+bond_coeff * 0.0 0.0
+{setmol}
+fix br all beadrod 8e9 nu 0.0
+"""
 
-def write_fibers(path: pathlib.Path, nbeads: int) -> int:
+
+def write_fibers(path: pathlib.Path, nbeads: int, engine: str = "pypi") -> int:
     """Straight fibers of 106 beads along x on a square grid in y-z; returns their number. One fiber
     is written by vortexfiber.fiber.write_data, the others are copies of its rows (numpy), so 1e6
-    beads take seconds."""
+    beads take seconds. LIGGGHTS: the Atoms rows of hybrid molecular sphere (id type x y z mol
+    diameter density)."""
     nfib = max(1, round(nbeads / BEADS_PER_FIBER))
     side = int(nfib**0.5) + 1
     hi = 2e-4 * side + 1e-3
@@ -61,22 +75,29 @@ def write_fibers(path: pathlib.Path, nbeads: int) -> int:
     links[:, 0] = np.arange(1, len(links) + 1)
     links[:, 2] += shift
     links[:, 3] += shift
+    fmt = ["%d", "%d", "%d", "%.17g", "%.17g", "%.17g", "%.17g", "%.17g"]
+    header = "Atoms # bpm/sphere"
+    if engine == "liggghts":
+        rows = rows[:, [0, 2, 5, 6, 7, 1, 3, 4]]
+        fmt = ["%d", "%d", "%.17g", "%.17g", "%.17g", "%d", "%.17g", "%.17g"]
+        header = "Atoms # hybrid"
     with open(path, "w") as out:
-        out.write(f"LAMMPS data file: {nfib} straight fibers (atom_style bpm/sphere)\n\n{len(rows)} atoms\n"
+        out.write(f"LAMMPS data file: {nfib} straight fibers (atom_style {header[8:]})\n\n{len(rows)} atoms\n"
                   f"{len(links)} bonds\n1 atom types\n1 bond types\n\n-1e-3 {BEADS_PER_FIBER * ROD + 1e-3} xlo xhi\n"
-                  f"-1e-3 {hi} ylo yhi\n-1e-3 {hi} zlo zhi\n\nAtoms # bpm/sphere\n\n")
-        np.savetxt(out, rows, fmt=["%d", "%d", "%d", "%.17g", "%.17g", "%.17g", "%.17g", "%.17g"])
+                  f"-1e-3 {hi} ylo yhi\n-1e-3 {hi} zlo zhi\n\n{header}\n\n")
+        np.savetxt(out, rows, fmt=fmt)
         out.write("\nBonds\n\n")
         np.savetxt(out, links, fmt="%d")
     return nfib
 
 
-def measure(tmp: pathlib.Path, data: pathlib.Path, nprocs: int, gathered: bool) -> dict:
+def measure(tmp: pathlib.Path, data: pathlib.Path, nprocs: int, gathered: bool, engine: str = "pypi") -> dict:
     tag = f"{data.stem}_{nprocs}_{'g' if gathered else 'f'}"
     script = tmp / f"in.{tag}"
-    script.write_text(SCRIPT.format(data=data, setmol="set atom * mol 0" if gathered else ""))
+    text = LIGGGHTS_SCRIPT if engine == "liggghts" else SCRIPT
+    script.write_text(text.format(data=data, setmol="set atom * mol 0" if gathered else ""))
     log = tmp / f"{tag}.log"
-    run.run_script(script, nprocs=nprocs, cwd=tmp, log=str(log))
+    run.run_script(script, nprocs=nprocs, cwd=tmp, log=str(log), engine=engine, timeout=3600)
     text = log.read_text()
     m = re.search(r"rest state (by fiber|gathered on every rank).* in (\S+) s, buffers of at most (\S+) MB "
                   r"per rank", text)
@@ -89,6 +110,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--beads", type=float, nargs="+", default=[1e4, 1e6])
     ap.add_argument("--nprocs", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--engine", choices=["pypi", "liggghts"], default="pypi")
     args = ap.parse_args()
     print("| beads | fibers | ranks | capture | buffers per rank (MB) | rank-0 peak RSS rise (MB) | time (s) |")
     print("|---|---|---|---|---|---|---|")
@@ -96,10 +118,10 @@ def main() -> None:
         tmp = pathlib.Path(tmpdir)
         for nbeads in args.beads:
             data = tmp / f"fibers_{int(nbeads)}.data"
-            nfib = write_fibers(data, int(nbeads))
+            nfib = write_fibers(data, int(nbeads), args.engine)
             for nprocs in args.nprocs:
                 for gathered in (True, False):
-                    r = measure(tmp, data, nprocs, gathered)
+                    r = measure(tmp, data, nprocs, gathered, args.engine)
                     print(f"| {nfib * BEADS_PER_FIBER} | {nfib} | {nprocs} | {r['path']} | {r['mb']:.3g} | "
                           f"{r['rss']:.3g} | {r['seconds']:.3g} |", flush=True)
             data.unlink()
