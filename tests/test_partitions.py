@@ -45,7 +45,7 @@ def test_partitions_give_the_results_of_the_process_pool(tmp_path, monkeypatch):
     pool, mpi = tmp_path / "pool", tmp_path / "mpi"
     # both sweeps also write the final state in full precision (%.17g: every bit of a double)
     template = scene.template
-    monkeypatch.setattr(scene, "template", lambda values=None, drag_extra="": template(values, drag_extra).replace(
+    monkeypatch.setattr(scene, "template", lambda values=None, drag_extra="", engine="lammps": template(values, drag_extra, engine).replace(
         'print "NOZZLE_SCENE_DONE', FINAL + '\nprint "NOZZLE_SCENE_DONE'))
     assert cli.main(args + ["--out", str(pool), "--jobs", "2"]) == 0
     shown = io.StringIO()                         # the progress display, as on a terminal
