@@ -138,7 +138,6 @@ double fiber_force(double rho, double mu, double D, double l, double Lf, const d
 {
   const double V = len3(vrel);
   const double Re = bead_reynolds(rho, mu, D, vrel);
-  F[0] = F[1] = F[2] = 0.0;
   if (stiff) *stiff = 0.0;
   if (V == 0.0 && !Law::linear) return 0.0;    // C_D V -> 0 as V -> 0: no force, no stiffness
   double vt[3], vn[3];
@@ -147,7 +146,7 @@ double fiber_force(double rho, double mu, double D, double l, double Lf, const d
   double kn, kt;                   // F = kn V_n + kt V_t
   Law::gains(FiberState{rho, mu, D, l, Lf, V, Re, vrel, t}, kn, kt, stiff);
   if (V == 0.0) return 0.0;
-  for (int d = 0; d < 3; d++) F[d] = kn * vn[d] + kt * vt[d];
+  for (int d = 0; d < 3; d++) F[d] += kn * vn[d] + kt * vt[d];
   return Re;
 }
 
@@ -198,7 +197,7 @@ double sphere_drag(double rho, double mu, double D, const double vrel[3], double
     k = 0.5 * rho * 0.44 * (PI * D * D / 4.0) * V;
     slope = 1.0;
   }
-  scale3(k, vrel, F);
+  for (int d = 0; d < 3; d++) F[d] += k * vrel[d];
   if (stiff) *stiff = (1.0 + slope) * k;
   return Re;
 }
@@ -248,7 +247,8 @@ void rotational_torque(const TorqueLaw &law, double mu, double D, double Re_p, c
                        double M[3])
 {
   // rho/64 C_w D^5 |W| W with C_w = 64 pi / Re_w, Re_w = rho D^2 |W| / mu: pi mu D^3 W (eq. 30)
-  scale3(torque_stiffness(law, mu, D, Re_p), W, M);
+  const double k = torque_stiffness(law, mu, D, Re_p);
+  for (int d = 0; d < 3; d++) M[d] += k * W[d];
 }
 
 }    // namespace vf

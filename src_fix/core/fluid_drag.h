@@ -1,6 +1,8 @@
 // Fluid loads on a bead from the local gas state (seed section 2.1.2, eq. 25-30; the laws and
 // their reconstruction are documented in docs/fix_cfd_drag.md).
-// Engine-neutral; all functions add nothing: they return the load in their output arrays.
+// Engine-neutral. Output convention of the whole core (as the bead-rod kernels, beadrod.h):
+// a force or torque is added to the caller's output array, never written over it; a caller that
+// wants the load alone passes a zeroed array. Each kernel adds its complete value once.
 #ifndef VF_FLUID_DRAG_H
 #define VF_FLUID_DRAG_H
 
@@ -16,7 +18,7 @@ struct DragLaw {
   double re_lo, re_hi;        // stated range lo <= Re_p <= hi (docs/fix_cfd_drag.md, "Validity")
   bool fiber;                 // uses the bead's axis and carried length (false: isotropic sphere)
   bool slender;               // uses ln(L_f / D): needs L_f > 2 D
-  // the load of fiber_drag below (t, l, Lf unused by a law with fiber = false)
+  // adds the load of fiber_drag below to F (t, l, Lf unused by a law with fiber = false)
   double (*force)(double rho, double mu, double D, double l, double Lf, const double vrel[3],
                   const double t[3], double F[3], double *stiff);
 };
@@ -48,7 +50,7 @@ double cotton_cd(double Re);
 
 // Drag force on the fiber length l carried by a bead with unit tangent t (eq. 26-27).
 // Lf is the fiber length for the slender-body logarithm (stokes laws only).
-// Writes the force into F and returns Re_p.
+// Adds the force to F and returns Re_p.
 // stiff (when not null): the drag stiffness, an upper bound of the spectral radius of the
 // Jacobian -dF/dv of the force with respect to the bead velocity (N s/m); the drag relaxes a
 // velocity perturbation of a bead of mass m with the time constant m / stiff.
@@ -60,7 +62,7 @@ inline double fiber_drag(const DragLaw &law, double rho, double mu, double D, do
 }
 
 // Isotropic drag of a sphere of diameter D (Schiller-Naumann, C_D = 24/Re (1 + 0.15 Re^0.687)
-// for Re < 1000, 0.44 above). Returns Re_p; stiff as for fiber_drag.
+// for Re < 1000, 0.44 above). Adds the force to F, returns Re_p; stiff as for fiber_drag.
 double sphere_drag(double rho, double mu, double D, const double vrel[3], double F[3],
                    double *stiff = nullptr);
 
@@ -77,7 +79,7 @@ inline double torque_stiffness(const TorqueLaw &law, double mu, double D, double
 
 // Rotational drag torque (seed eq. 30, Lukerchenko): M = rho/64 C_w D^5 |W| W with
 // W = Omega_f - omega_p. STOKES: C_w = 64 pi / Re_w (M = pi mu D^3 W); LUKERCHENKO: the seed's
-// finite-Re factor (1 + 0.0044 Re_p^(1/2)) on top of it.
+// finite-Re factor (1 + 0.0044 Re_p^(1/2)) on top of it. Adds the torque to M.
 void rotational_torque(const TorqueLaw &law, double mu, double D, double Re_p, const double W[3],
                        double M[3]);
 

@@ -37,7 +37,6 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     total_reduced(0), warned_hi(0), warned_lo(0), state(nullptr), ncol(NCOL), drw_on(0),
     eddy(nullptr), warned_drw(0)
 {
-  for (int k = 0; k < 4; k++) range_hi[k] = range_lo[k] = 0.0;
   if (narg < 4) vf_lammps::missing_args(FLERR, "fix cfd/drag", error);
   const std::string file = arg[3];
 
@@ -131,8 +130,6 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = ncol;
   peratom_freq = 1;
   restart_peratom = drw_on;
-  for (double &t : total) t = 0.0;
-  total[7] = INFINITY;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -307,27 +304,21 @@ void FixCfdDrag::warn_range()
 {
   if (warned_hi && warned_lo) return;
   struct { double v; int rank; } mine[2], all[2];
-  mine[0].v = range_hi[0] > 0.0 ? range_hi[0] : -1.0;              // largest Re_p above
-  mine[1].v = range_lo[0] > 0.0 ? -range_lo[0] : -INFINITY;        // smallest Re_p below
-  mine[0].rank = mine[1].rank = comm->me;
+  double key[2];
+  tally.range_keys(key);
+  for (int side = 0; side < 2; side++) mine[side] = {key[side], comm->me};
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   const bool hit[2] = {!warned_hi && all[0].v > 0.0, !warned_lo && all[1].v > -INFINITY};
   for (int side = 0; side < 2; side++) {
     if (!hit[side]) continue;
     double info[4];
-    for (int k = 0; k < 4; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
+    for (int k = 0; k < 4; k++) info[k] = side == 0 ? tally.hi[k] : tally.lo[k];
     MPI_Bcast(info, 4, MPI_DOUBLE, all[side].rank, world);
-    if (comm->me == 0) {
-      const vf::DragLaw &used = vf::drag_laws().entries()[(size_t) info[2]];
-      error->warning(FLERR, "Fix cfd/drag: bead {} has Re_p = {:.6g} at step {}, {} the range "
-                            "{:g} <= Re_p <= {:g} of drag law {}: the law is extrapolated "
-                            "(warned once)", (tagint) info[1], info[0], (bigint) info[3],
-                     side == 0 ? "above" : "below", used.re_lo, used.re_hi, used.name);
-    }
+    if (comm->me == 0) error->warning(FLERR, vf::range_warning(info, side == 0));
     if (side == 0) warned_hi = 1;
     else warned_lo = 1;
   }
-  range_hi[0] = range_lo[0] = 0.0;
+  tally.range_checked();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -341,8 +332,7 @@ void FixCfdDrag::fluid_loads(bool advance)
   const int *mask = atom->mask;
   const double *rmass = atom->rmass;
   const double dt = update->dt;
-  for (double &t : total) t = 0.0;
-  total[7] = INFINITY;
+  tally.start_step();
 
   double drw_short[4] = {0.0, 0.0, 0.0, 0.0};    // an eddy shorter than dt: tag, T_L, time, k
   const vf::DragLaw *sphere = &vf::drag_laws().get("sphere");    // beads without a rod
@@ -403,44 +393,23 @@ void FixCfdDrag::fluid_loads(bool advance)
     vf::sub3(s.omega, omega[i], W);    // seed eq. 30: W = omega_i - omega_p,i
     const vf::DragLaw *used = sphere;
     const Fiber *fb = law->fiber ? fiber_of(i) : nullptr;
-    vf::BeadFluidLoad load;
+    double F[3] = {0.0, 0.0, 0.0}, M[3] = {0.0, 0.0, 0.0};
+    vf::BeadFluidRates rates;
     if (fb && fb->length[i] > 0.0) {    // a bead with no rod is a sphere
       used = law;
-      double Lf = length_user;
-      if (Lf <= 0.0) {
-        const tagint m = atom->molecule[i];
-        Lf = (m >= 0 && m < (tagint) fiber_length.size()) ? fiber_length[m] : 0.0;
-        if (Lf <= 0.0)
-          error->one(FLERR, "Fix cfd/drag: bead {} carries a rod but its fiber (molecule {}) had "
-                            "no length when the run started: a fiber whose beads changed "
-                            "molecule ID during the run; give keyword length", atom->tag[i], m);
-      }
-      // the slender-body logarithm ln(L_f / D) -/+ 1/2 must stay positive
-      if (law->slender && Lf <= 2.0 * D)
-        error->one(FLERR, "Fix cfd/drag drag {} needs a fiber length L_f > 2 D: bead {} has "
-                          "L_f = {} m, D = {} m (check keyword length)", law->name,
-                   atom->tag[i], Lf, D);
-      vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W, fb->axis[i],
-                          fb->length[i], Lf, load);
+      double Lf;
+      const std::string bad = vf::fiber_length_for(*law, length_user, atom->molecule[i],
+                                                   fiber_length, D, atom->tag[i], Lf);
+      if (!bad.empty()) error->one(FLERR, bad);
+      rates = vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
+                                  fb->axis[i], fb->length[i], Lf, F, M);
     } else {
-      vf::bead_fluid_load(nullptr, *torque_law, rho, mu, rmass[i], radius[i], vrel, W, nullptr,
-                          0.0, 0.0, load);
+      rates = vf::bead_fluid_load(nullptr, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
+                                  nullptr, 0.0, 0.0, F, M);
     }
-    const double Re = load.Re, *F = load.F;
-
-    // explicit drag: with velocity Verlet the half-step velocity relaxes as
-    // v <- v + (dt/tau) (u - v): it overshoots the gas velocity for dt > tau and grows without
-    // bound for dt > 2 tau. Refuse dt > tau (docs/fix_cfd_drag.md, "Time step").
-    const double tau_t = load.tau_t, tau_r = load.tau_r;
-    const double tau = std::min(tau_t, tau_r);
-    if (dt > tau)
-      error->one(FLERR, "Fix cfd/drag: time step {:.6g} s exceeds the {} drag relaxation time "
-                        "{:.6g} s of bead {} (mass {:.6g} kg, D {:.6g} m, Re_p {:.6g}) at step {}: "
-                        "the explicit drag update overshoots above it and is unstable above "
-                        "twice it; use timestep <= {:.6g}", dt,
-                 tau_t <= tau_r ? "translational" : "rotational", tau, atom->tag[i], rmass[i], D,
-                 Re, update->ntimestep, tau);
-    total[7] = std::min(total[7], tau);
+    const std::string slow = vf::drag_step_error(dt, rates, atom->tag[i], rmass[i], D,
+                                                 update->ntimestep);
+    if (!slow.empty()) error->one(FLERR, slow);
 
     if (fresh) {
       // the interaction time: the eddy lifetime, or the crossing time if shorter
@@ -459,24 +428,10 @@ void FixCfdDrag::fluid_loads(bool advance)
       }
     }
 
-    if (Re > used->re_hi && Re > range_hi[0]) {
-      range_hi[0] = Re; range_hi[1] = (double) atom->tag[i];
-      range_hi[2] = (double) vf::drag_laws().index(*used);
-      range_hi[3] = (double) update->ntimestep;
-    }
-    if (Re > 0.0 && Re < used->re_lo && (range_lo[0] == 0.0 || Re < range_lo[0])) {
-      range_lo[0] = Re; range_lo[1] = (double) atom->tag[i];
-      range_lo[2] = (double) vf::drag_laws().index(*used);
-      range_lo[3] = (double) update->ntimestep;
-    }
+    tally.add(*used, F, M, rates, (double) atom->tag[i], (double) update->ntimestep);
     vf::add3(f[i], F, f[i]);
-    for (int d = 0; d < 3; d++) total[d] += F[d];
-
-    if (torque_law->acts) {
-      vf::add3(torque[i], load.M, torque[i]);
-      for (int d = 0; d < 3; d++) total[3 + d] += load.M[d];
-    }
-    total[6] = std::max(total[6], Re);
+    if (torque_law->acts) vf::add3(torque[i], M, torque[i]);
+    const double Re = rates.Re;
     row[UX] = s.u[0]; row[UY] = s.u[1]; row[UZ] = s.u[2];
     row[RHO] = rho; row[MU] = mu; row[REP] = Re;
     row[OX] = s.omega[0]; row[OY] = s.omega[1]; row[OZ] = s.omega[2];
@@ -507,9 +462,9 @@ void FixCfdDrag::fluid_loads(bool advance)
 double FixCfdDrag::compute_vector(int n)
 {
   if (!total_reduced) {
-    MPI_Allreduce(total, total_all, 6, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(&total[6], &total_all[6], 1, MPI_DOUBLE, MPI_MAX, world);
-    MPI_Allreduce(&total[7], &total_all[7], 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(tally.total, total_all, 6, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(&tally.total[6], &total_all[6], 1, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(&tally.total[7], &total_all[7], 1, MPI_DOUBLE, MPI_MIN, world);
     total_reduced = 1;
   }
   return total_all[n];

@@ -64,14 +64,13 @@ class FixCfdDrag : public Fix {
   std::vector<Fiber> fibers;
   bigint lone_logged;             // beads without rods last reported in the log
   std::vector<double> fiber_length;    // by molecule ID
-  double total[8], total_all[8];  // force (3), torque (3), max Re_p, min relaxation time
+  vf::FluidTally tally;           // this rank's totals and out-of-range beads
+  double total_all[8];            // force (3), torque (3), max Re_p, min relaxation time
   int total_reduced;
   int warned_hi, warned_lo;       // Re_p above / below the law's range already reported
-  // the worst bead out of range since the last check (warn_range): Re_p, tag, law index, step
   // out-of-range Re_p is reduced over the ranks (one collective) every WARN_EVERY steps, at
   // setup and at the end of a run, not every step
   static constexpr int WARN_EVERY = 1000;
-  double range_hi[4], range_lo[4];
   double **state;                 // per-atom output: local gas state and Re_p
   int ncol;                       // NCOL, or NCOL_DRW with dispersion
   int drw_on;                     // keyword dispersion drw

@@ -42,7 +42,6 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
     length_user(-1.0), outside(vf::Outside::ERROR), total_reduced(0), warned_hi(0),
     warned_lo(0), state(NULL)
 {
-  for (int k = 0; k < 4; k++) range_hi[k] = range_lo[k] = 0.0;
   auto fail = [&](const std::string &m) { vf_liggghts::all(lmp, FLERR, m); };
   if (narg < 4) fail("Illegal fix cfd/drag command: missing argument(s)");
   const std::string file = arg[3];
@@ -106,8 +105,6 @@ FixCfdDrag::FixCfdDrag(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = NCOL;
   peratom_freq = 1;
-  for (double &t : total) t = 0.0;
-  total[7] = INFINITY;
   grow_arrays(atom->nmax);
   atom->add_callback(CALLBACK_GROW);
   for (int i = 0; i < atom->nmax; i++)
@@ -224,28 +221,21 @@ void FixCfdDrag::warn_range()
 {
   if (warned_hi && warned_lo) return;
   struct { double v; int rank; } mine[2], all[2];
-  mine[0].v = range_hi[0] > 0.0 ? range_hi[0] : -1.0;
-  mine[1].v = range_lo[0] > 0.0 ? -range_lo[0] : -INFINITY;
-  mine[0].rank = mine[1].rank = comm->me;
+  double key[2];
+  tally.range_keys(key);
+  for (int side = 0; side < 2; side++) mine[side] = {key[side], comm->me};
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   const bool hit[2] = {!warned_hi && all[0].v > 0.0, !warned_lo && all[1].v > -INFINITY};
   for (int side = 0; side < 2; side++) {
     if (!hit[side]) continue;
     double info[4];
-    for (int k = 0; k < 4; k++) info[k] = side == 0 ? range_hi[k] : range_lo[k];
+    for (int k = 0; k < 4; k++) info[k] = side == 0 ? tally.hi[k] : tally.lo[k];
     MPI_Bcast(info, 4, MPI_DOUBLE, all[side].rank, world);
-    if (comm->me == 0) {
-      const vf::DragLaw &used = vf::drag_laws().entries()[(size_t) info[2]];
-      const std::string msg = "Fix cfd/drag: bead " + num((int) info[1]) + " has Re_p = " +
-          num(info[0]) +  " at step " + num((long long) info[3]) + ", " +
-          (side == 0 ? "above" : "below") + " the range " + num(used.re_lo) + " <= Re_p <= " +
-          num(used.re_hi) + " of drag law " + used.name + ": the law is extrapolated (warned once)";
-      error->warning(FLERR, msg.c_str());
-    }
+    if (comm->me == 0) error->warning(FLERR, vf::range_warning(info, side == 0).c_str());
     if (side == 0) warned_hi = 1;
     else warned_lo = 1;
   }
-  range_hi[0] = range_lo[0] = 0.0;
+  tally.range_checked();
 }
 
 void FixCfdDrag::fluid_loads()
@@ -255,8 +245,7 @@ void FixCfdDrag::fluid_loads()
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask;
   const double dt = update->dt;
-  for (double &t : total) t = 0.0;
-  total[7] = INFINITY;
+  tally.start_step();
   const vf::DragLaw *sphere = &vf::drag_laws().get("sphere");
 
   for (int i = 0; i < atom->nlocal; i++) {
@@ -283,55 +272,27 @@ void FixCfdDrag::fluid_loads()
     vf::sub3(s.omega, omega[i], W);
     const vf::DragLaw *used = sphere;
     const Fiber *fb = law->fiber ? fiber_of(i) : NULL;
-    vf::BeadFluidLoad load;
-    if (fb && fb->length[i] > 0.0) {
+    double F[3] = {0.0, 0.0, 0.0}, M[3] = {0.0, 0.0, 0.0};
+    vf::BeadFluidRates rates;
+    if (fb && fb->length[i] > 0.0) {    // a bead with no rod is a sphere
       used = law;
-      double Lf = length_user;
-      if (Lf <= 0.0) {
-        const int m = atom->molecule[i];
-        Lf = (m >= 0 && m < (int) fiber_length.size()) ? fiber_length[m] : 0.0;
-        if (Lf <= 0.0)
-          vf_liggghts::one(lmp, FLERR, "Fix cfd/drag: bead " + num(atom->tag[i]) + " carries a "
-                           "rod but its fiber (molecule " + num(m) + ") had no length when the "
-                           "run started; give keyword length");
-      }
-      if (law->slender && Lf <= 2.0 * D)
-        vf_liggghts::one(lmp, FLERR, std::string("Fix cfd/drag drag ") + law->name + " needs a "
-                         "fiber length L_f > 2 D: bead " + num(atom->tag[i]) + " has L_f = " +
-                         num(Lf) + " m, D = " + num(D) + " m (check keyword length)");
-      vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W, fb->axis[i],
-                          fb->length[i], Lf, load);
+      double Lf;
+      const std::string bad = vf::fiber_length_for(*law, length_user, atom->molecule[i],
+                                                   fiber_length, D, atom->tag[i], Lf);
+      if (!bad.empty()) vf_liggghts::one(lmp, FLERR, bad);
+      rates = vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
+                                  fb->axis[i], fb->length[i], Lf, F, M);
     } else {
-      vf::bead_fluid_load(NULL, *torque_law, rho, mu, rmass[i], radius[i], vrel, W, NULL, 0.0,
-                          0.0, load);
+      rates = vf::bead_fluid_load(NULL, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
+                                  NULL, 0.0, 0.0, F, M);
     }
-    const double tau = std::min(load.tau_t, load.tau_r);
-    if (dt > tau)
-      vf_liggghts::one(lmp, FLERR, "Fix cfd/drag: time step " + num(dt) + " s exceeds the " +
-                       (load.tau_t <= load.tau_r ? "translational" : "rotational") + " drag "
-                       "relaxation time " + num(tau) + " s of bead " + num(atom->tag[i]) +
-                       " at step " + num((long long) update->ntimestep) + ": the explicit drag "
-                       "update overshoots above it and is unstable above twice it; use "
-                       "timestep <= " + num(tau));
-    total[7] = std::min(total[7], tau);
-    const double Re = load.Re;
-    if (Re > used->re_hi && Re > range_hi[0]) {
-      range_hi[0] = Re; range_hi[1] = (double) atom->tag[i];
-      range_hi[2] = (double) vf::drag_laws().index(*used);
-      range_hi[3] = (double) update->ntimestep;
-    }
-    if (Re > 0.0 && Re < used->re_lo && (range_lo[0] == 0.0 || Re < range_lo[0])) {
-      range_lo[0] = Re; range_lo[1] = (double) atom->tag[i];
-      range_lo[2] = (double) vf::drag_laws().index(*used);
-      range_lo[3] = (double) update->ntimestep;
-    }
-    vf::add3(f[i], load.F, f[i]);
-    for (int d = 0; d < 3; d++) total[d] += load.F[d];
-    if (torque_law->acts) {
-      vf::add3(torque[i], load.M, torque[i]);
-      for (int d = 0; d < 3; d++) total[3 + d] += load.M[d];
-    }
-    total[6] = std::max(total[6], Re);
+    const std::string slow = vf::drag_step_error(dt, rates, atom->tag[i], rmass[i], D,
+                                                 update->ntimestep);
+    if (!slow.empty()) vf_liggghts::one(lmp, FLERR, slow);
+    tally.add(*used, F, M, rates, (double) atom->tag[i], (double) update->ntimestep);
+    vf::add3(f[i], F, f[i]);
+    if (torque_law->acts) vf::add3(torque[i], M, torque[i]);
+    const double Re = rates.Re;
     row[UX] = s.u[0]; row[UY] = s.u[1]; row[UZ] = s.u[2];
     row[RHO] = rho; row[MU] = mu; row[REP] = Re;
     row[OX] = s.omega[0]; row[OY] = s.omega[1]; row[OZ] = s.omega[2];
@@ -342,9 +303,9 @@ void FixCfdDrag::fluid_loads()
 double FixCfdDrag::compute_vector(int n)
 {
   if (!total_reduced) {
-    MPI_Allreduce(total, total_all, 6, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(&total[6], &total_all[6], 1, MPI_DOUBLE, MPI_MAX, world);
-    MPI_Allreduce(&total[7], &total_all[7], 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(tally.total, total_all, 6, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(&tally.total[6], &total_all[6], 1, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(&tally.total[7], &total_all[7], 1, MPI_DOUBLE, MPI_MIN, world);
     total_reduced = 1;
   }
   return total_all[n];

@@ -54,13 +54,13 @@ class FixCfdDrag : public Fix {
   };
   std::vector<Fiber> fibers;
   std::vector<double> fiber_length;    // by molecule ID
-  double total[8], total_all[8];
+  vf::FluidTally tally;    // this rank's totals and out-of-range beads
+  double total_all[8];
   int total_reduced;
   int warned_hi, warned_lo;
   // out-of-range Re_p is reduced over the ranks (one collective) every WARN_EVERY steps, at
   // setup and at the end of a run, not every step
   static constexpr int WARN_EVERY = 1000;
-  double range_hi[4], range_lo[4];    // worst bead out of range: Re_p, tag, law index, step
   double **state;
 
   void fluid_loads();

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using namespace vf;
 
@@ -72,28 +73,91 @@ void test_bead_fluid_load()
 {
   const double rho = 1.2, mu = 2e-5, r = 1e-5, D = 2 * r, m = 1e-11;
   const double vrel[3] = {1e-3, 0.0, 0.0}, W[3] = {0.0, 0.0, 10.0};
-  BeadFluidLoad load;
   // the sphere law (no fiber) and the Stokes rotational torque pi mu D^3 W
-  bead_fluid_load(nullptr, torque_laws().get("stokes"), rho, mu, m, r, vrel, W, nullptr, 0.0, 0.0, load);
-  double F[3], stiff = 0.0;
+  double FL[3] = {0, 0, 0}, ML[3] = {0, 0, 0};
+  BeadFluidRates load = bead_fluid_load(nullptr, torque_laws().get("stokes"), rho, mu, m, r, vrel,
+                                        W, nullptr, 0.0, 0.0, FL, ML);
+  double F[3] = {0, 0, 0}, stiff = 0.0;
   const double Re = sphere_drag(rho, mu, D, vrel, F, &stiff);
   CHECK_REL(load.Re, Re, 1e-15);
-  CHECK_REL(load.F[0], F[0], 1e-15);
-  CHECK_REL(load.F[0], 3 * PI * mu * D * vrel[0] * (1 + 0.15 * std::pow(Re, 0.687)), 1e-12);
+  CHECK_REL(FL[0], F[0], 1e-15);
+  CHECK_REL(FL[0], 3 * PI * mu * D * vrel[0] * (1 + 0.15 * std::pow(Re, 0.687)), 1e-12);
   CHECK_REL(load.tau_t, m / stiff, 1e-15);
-  CHECK_REL(load.M[2], PI * mu * D * D * D * W[2], 1e-12);
+  CHECK_REL(ML[2], PI * mu * D * D * D * W[2], 1e-12);
   CHECK_REL(load.tau_r, 0.4 * m * r * r / (PI * mu * D * D * D), 1e-12);
+  // the loads add to what the arrays hold
+  const double F0[3] = {1.0, 2.0, 3.0}, M0a[3] = {-1.0, 0.5, 0.25};
+  double FA[3] = {F0[0], F0[1], F0[2]}, MA[3] = {M0a[0], M0a[1], M0a[2]};
+  bead_fluid_load(nullptr, torque_laws().get("stokes"), rho, mu, m, r, vrel, W, nullptr, 0.0,
+                  0.0, FA, MA);
+  for (int d = 0; d < 3; d++) {
+    CHECK(FA[d] == F0[d] + FL[d]);
+    CHECK(MA[d] == M0a[d] + ML[d]);
+  }
   // no torque law: no torque, no rotational relaxation
-  bead_fluid_load(nullptr, torque_laws().get("no"), rho, mu, m, r, vrel, W, nullptr, 0.0, 0.0, load);
-  CHECK_ABS(load.M[2], 0.0, 0.0);
+  double M0[3] = {0, 0, 0};
+  F[0] = F[1] = F[2] = 0.0;
+  load = bead_fluid_load(nullptr, torque_laws().get("no"), rho, mu, m, r, vrel, W, nullptr, 0.0,
+                         0.0, F, M0);
+  CHECK_ABS(M0[2], 0.0, 0.0);
   CHECK(std::isinf(load.tau_r));
   // a fiber law gets the bead's tangent and lengths
   const double t[3] = {0.0, 1.0, 0.0};
   const DragLaw &paper = drag_laws().get("paper");
-  bead_fluid_load(&paper, torque_laws().get("no"), rho, mu, m, r, vrel, W, t, 2e-5, 1e-3, load);
-  double Fp[3];
+  double FP[3] = {0, 0, 0}, Fp[3] = {0, 0, 0};
+  bead_fluid_load(&paper, torque_laws().get("no"), rho, mu, m, r, vrel, W, t, 2e-5, 1e-3, FP, M0);
   paper.force(rho, mu, D, 2e-5, 1e-3, vrel, t, Fp, &stiff);
-  CHECK_REL(load.F[0], Fp[0], 1e-15);
+  CHECK_REL(FP[0], Fp[0], 1e-15);
+}
+
+// the fiber length of a bead, the time-step refusal and the tallies with their range records
+void test_fix_bookkeeping()
+{
+  const DragLaw &stokes = drag_laws().get("stokes"), &paper = drag_laws().get("paper");
+  const std::vector<double> lengths{0.0, 1e-3};
+  double Lf = -1.0;
+  CHECK(fiber_length_for(stokes, -1.0, 1, lengths, 2e-5, 7, Lf).empty() && Lf == 1e-3);
+  CHECK(fiber_length_for(stokes, 5e-4, 3, lengths, 2e-5, 7, Lf).empty() && Lf == 5e-4);
+  const std::string none = fiber_length_for(stokes, -1.0, 0, lengths, 2e-5, 7, Lf);
+  CHECK(none.find("Fix cfd/drag: bead 7 carries a rod but its fiber (molecule 0) had no length") == 0);
+  CHECK(!fiber_length_for(stokes, -1.0, 9, lengths, 2e-5, 7, Lf).empty());
+  const std::string shortf = fiber_length_for(stokes, 3e-5, 1, lengths, 2e-5, 7, Lf);
+  CHECK(shortf == "Fix cfd/drag drag stokes needs a fiber length L_f > 2 D: bead 7 has L_f = "
+                  "3e-05 m, D = 2e-05 m (check keyword length)");
+  CHECK(fiber_length_for(paper, 3e-5, 1, lengths, 2e-5, 7, Lf).empty());    // not slender
+
+  BeadFluidRates r{20.0, 2e-6, 5e-6};
+  CHECK(drag_step_error(1e-6, r, 3, 1e-11, 2e-5, 10).empty());
+  const std::string slow = drag_step_error(3e-6, r, 3, 1e-11, 2e-5, 10);
+  CHECK(slow.find("Fix cfd/drag: time step 3e-06 s exceeds the translational drag relaxation "
+                  "time 2e-06 s of bead 3 (mass 1e-11 kg, D 2e-05 m, Re_p 20) at step 10") == 0);
+  r.tau_r = 1e-6;
+  CHECK(drag_step_error(3e-6, r, 3, 1e-11, 2e-5, 10).find("rotational") != std::string::npos);
+
+  FluidTally tally;
+  double key[2];
+  tally.range_keys(key);
+  CHECK(key[0] == -1.0 && std::isinf(key[1]) && key[1] < 0.0);    // no bead out of range
+  const double F[3] = {1.0, 2.0, 3.0}, M[3] = {0.5, 0.0, -0.5};
+  tally.add(paper, F, M, BeadFluidRates{20.0, 2e-6, 5e-6}, 1.0, 4.0);
+  tally.add(paper, F, M, BeadFluidRates{2e3, 1e-6, 5e-6}, 2.0, 4.0);    // above 1e3
+  tally.add(paper, F, M, BeadFluidRates{5e3, 3e-6, 5e-6}, 3.0, 4.0);    // the worst above
+  tally.add(paper, F, M, BeadFluidRates{5e-4, 3e-6, 5e-6}, 4.0, 4.0);   // below 1e-3
+  tally.add(stokes, F, M, BeadFluidRates{0.0, 3e-6, 5e-6}, 5.0, 4.0);   // at rest: in range
+  CHECK(tally.total[0] == 5.0 && tally.total[5] == -2.5);
+  CHECK(tally.total[6] == 5e3 && tally.total[7] == 1e-6);
+  CHECK(tally.hi[0] == 5e3 && tally.hi[1] == 3.0 && tally.hi[2] == 0.0 && tally.hi[3] == 4.0);
+  CHECK(tally.lo[0] == 5e-4 && tally.lo[1] == 4.0);
+  tally.range_keys(key);
+  CHECK(key[0] == 5e3 && key[1] == -5e-4);
+  CHECK(range_warning(tally.hi, true) ==
+        "Fix cfd/drag: bead 3 has Re_p = 5000 at step 4, above the range 0.001 <= Re_p <= 1000 "
+        "of drag law paper: the law is extrapolated (warned once)");
+  tally.start_step();
+  CHECK(tally.total[0] == 0.0 && std::isinf(tally.total[7]) && tally.hi[0] == 5e3);
+  tally.range_checked();
+  tally.range_keys(key);
+  CHECK(key[0] == -1.0);
 }
 
 // a straight chain a - b - c at rest; c moved out along the chain by dl: the axial spring of
@@ -130,6 +194,7 @@ int main()
 {
   test_gas_at();
   test_bead_fluid_load();
+  test_fix_bookkeeping();
   test_bead_terms();
   return vf_test::finish("test_bead_fluid");
 }

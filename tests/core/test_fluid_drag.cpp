@@ -61,6 +61,7 @@ void split(const double v[3], const double t[3], double vn[3], double vt[3])
 double force(const DragLaw &law, const double v[3], const double t[3], double F[3],
              double *stiff = nullptr)
 {
+  F[0] = F[1] = F[2] = 0.0;    // the laws add to F
   return &law == &SPHERE ? sphere_drag(RHO, MU, D, v, F, stiff)
                                 : fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, stiff);
 }
@@ -116,6 +117,7 @@ void test_stokes()
       const DragLaw &law = *lp;
       const double cn = lp == &STOKES ? 0.0 : 0.5, ct = lp == &STOKES ? 0.0 : -0.5;
       const double kn = 4.0 * PI * MU * LSEG / (lg + cn), kt = 2.0 * PI * MU * LSEG / (lg + ct);
+      F[0] = F[1] = F[2] = 0.0;
       const double Re = fiber_drag(law, RHO, MU, D, LSEG, LF, v, t, F, &stiff);
       CHECK_REL(Re, RHO * D * len3(v) / MU, 1e-12);
       for (int d = 0; d < 3; d++) CHECK_CLOSE(F[d], kn * vn[d] + kt * vt[d], 1e-12, kn * len3(v));
@@ -125,6 +127,7 @@ void test_stokes()
   }
   // no relative velocity: no force, but the stiffness is there (linear law)
   const double zero[3] = {0, 0, 0};
+  F[0] = F[1] = F[2] = 0.0;
   fiber_drag(STOKES, RHO, MU, D, LSEG, LF, zero, t, F, &stiff);
   CHECK(len3(F) == 0.0 && stiff > 0.0);
 }
@@ -152,6 +155,7 @@ void test_paper()
     // flow from either side of the rod: theta in [0, pi/2] is the acute angle
     at_angle(t, rep % 2 ? th : PI - th, V, v);
     split(v, t, vn, vt);
+    F[0] = F[1] = F[2] = 0.0;
     CHECK_REL(fiber_drag(PAPER, RHO, MU, D, LSEG, LF, v, t, F), Re, 1e-12);
     // eq. 26-27: F_{n,t} = 1/2 rho C_{Dn,t} D l |V| V_{n,t}
     for (int d = 0; d < 3; d++)
@@ -171,6 +175,7 @@ void test_cotton_sphere()
     const double Re = std::pow(10.0, uniform(-1.5, 0.5)), V = Re * MU / (RHO * D);
     at_angle(t, uniform(0.0, PI), V, v);
     split(v, t, vn, vt);
+    F[0] = F[1] = F[2] = 0.0;
     fiber_drag(COTTON, RHO, MU, D, LSEG, LF, v, t, F);
     const double k = 0.5 * RHO * cotton_cd(Re) * D * LSEG * V;
     for (int d = 0; d < 3; d++) CHECK_CLOSE(F[d], k * vn[d] + 0.5 * k * vt[d], 1e-12, k * V);
@@ -181,6 +186,7 @@ void test_cotton_sphere()
     unit(v);
     const double V = Re * MU / (RHO * D);
     scale3(V, v, v);
+    F[0] = F[1] = F[2] = 0.0;
     CHECK_REL(sphere_drag(RHO, MU, D, v, F), Re, 1e-12);
     const double cd = Re < 1000.0 ? 24.0 / Re * (1.0 + 0.15 * std::pow(Re, 0.687)) : 0.44;
     const double Fmag = 0.5 * RHO * cd * PI * D * D / 4.0 * V * V;
@@ -192,7 +198,9 @@ void test_cotton_sphere()
   unit(t);
   unit(v);
   double F2[3];
+  F[0] = F[1] = F[2] = 0.0;
   fiber_drag(SPHERE, RHO, MU, D, LSEG, LF, v, t, F);
+  F2[0] = F2[1] = F2[2] = 0.0;
   sphere_drag(RHO, MU, D, v, F2);
   for (int d = 0; d < 3; d++) CHECK(F[d] == F2[d]);
 }
@@ -243,6 +251,7 @@ void test_torque()
     const double Wm = len3(W);
     // Stokes: M = pi mu D^3 W; the seed's eq. 30, M = rho/64 C_w D^5 |W| W, C_w = 64 pi / Re_w,
     // Re_w = rho D^2 |W| / mu, is the same
+    M[0] = M[1] = M[2] = 0.0;
     rotational_torque(T_STOKES, MU, D, 0.0, W, M);
     const double Rew = RHO * D * D * Wm / MU, Cw = 64.0 * PI / Rew;
     for (int d = 0; d < 3; d++) {
@@ -252,6 +261,7 @@ void test_torque()
     CHECK_REL(torque_stiffness(T_STOKES, MU, D, 0.0), PI * MU * D * D * D, 1e-14);
     // Lukerchenko: the finite-Re factor 1 + 0.0044 Re_p^(1/2)
     const double Re = uniform(0.0, 400.0);
+    M[0] = M[1] = M[2] = 0.0;
     rotational_torque(T_LUKERCHENKO, MU, D, Re, W, M);
     for (int d = 0; d < 3; d++)
       CHECK_CLOSE(M[d], PI * MU * D * D * D * (1.0 + 0.0044 * std::sqrt(Re)) * W[d], 1e-12,
@@ -262,21 +272,47 @@ void test_torque()
         double Wp[3], Wn[3], Mp[3], Mn[3];
         copy3(W, Wp), copy3(W, Wn);
         Wp[c] += 1e-6 * Wm, Wn[c] -= 1e-6 * Wm;
+        Mp[0] = Mp[1] = Mp[2] = 0.0;
         rotational_torque(*law, MU, D, Re, Wp, Mp);
+        Mn[0] = Mn[1] = Mn[2] = 0.0;
         rotational_torque(*law, MU, D, Re, Wn, Mn);
         const double k = torque_stiffness(*law, MU, D, Re);
         for (int r = 0; r < 3; r++)
           CHECK_ABS((Mp[r] - Mn[r]) / (2e-6 * Wm), r == c ? k : 0.0, 1e-8 * k);
       }
+    M[0] = M[1] = M[2] = 0.0;
     rotational_torque(T_NONE, MU, D, Re, W, M);
     CHECK(len3(M) == 0.0 && torque_stiffness(T_NONE, MU, D, Re) == 0.0);
   }
+}
+
+// the output convention of the core: every law adds its load to the caller's array
+void test_laws_add()
+{
+  double t[3], v[3];
+  unit(t);
+  at_angle(t, 1.0, 0.5, v);
+  for (const DragLaw &law : drag_laws().entries()) {
+    double F1[3] = {0, 0, 0}, F2[3] = {1e-3, -2e-3, 3e-3};
+    const double base[3] = {F2[0], F2[1], F2[2]};
+    law.force(RHO, MU, D, LSEG, LF, v, t, F1, nullptr);
+    law.force(RHO, MU, D, LSEG, LF, v, t, F2, nullptr);
+    CHECK(len3(F1) > 0.0);
+    for (int d = 0; d < 3; d++) CHECK(F2[d] == base[d] + F1[d]);
+  }
+  const double W[3] = {3.0, -1.0, 2.0};
+  double M1[3] = {0, 0, 0}, M2[3] = {1e-9, 2e-9, -3e-9};
+  const double base[3] = {M2[0], M2[1], M2[2]};
+  rotational_torque(T_LUKERCHENKO, MU, D, 20.0, W, M1);
+  rotational_torque(T_LUKERCHENKO, MU, D, 20.0, W, M2);
+  for (int d = 0; d < 3; d++) CHECK(M2[d] == base[d] + M1[d]);
 }
 
 }    // namespace
 
 int main()
 {
+  test_laws_add();
   test_stokes();
   test_paper();
   test_cotton_sphere();

@@ -182,11 +182,13 @@ void test_drag_against_reference()
       const double Re = std::pow(10.0, uniform(-4.0, 4.0));
       if (len3(v) > 0.0) scale3(Re * MU / (rho * D) / len3(v), v, v);
       double F[3], Fr[3], k, kr;
+      F[0] = F[1] = F[2] = 0.0;    // the laws add to F
       const double R = fiber_drag(law, rho, MU, D, l, Lf, v, t, F, &k);
       const double Rr = ref::fiber_drag(old, rho, MU, D, l, Lf, v, t, Fr, &kr);
       bool ok = same(R, Rr) && same(k, kr);
       for (int d = 0; d < 3; d++) ok = ok && same(F[d], Fr[d]);
       // without the optional outputs
+      F[0] = F[1] = F[2] = 0.0;
       fiber_drag(law, rho, MU, D, l, Lf, v, t, F);
       for (int d = 0; d < 3; d++) ok = ok && same(F[d], Fr[d]);
       if (!CHECK(ok) && differ++ < 3) std::printf("  law %s differs at Re_p %.6g\n", name, Rr);
