@@ -2,13 +2,16 @@
 
 1. ``--study DIR...``: the table of finished ``vortexfiber cfd`` folders (cells, iterations, time,
    memory, characteristic speed, area-weighted mean speed on the cross-sections y = +0.5 ... -3.5 mm
-   (seed Fig. 10) and the deviation of each mesh from the finest one given).
+   (seed Fig. 10) and the deviation of each mesh from the finest one given); with ``--on-mesh``
+   the sections are averaged on each CFD mesh itself (computed from ``case/VTK`` for folders
+   exported before that existed).
 2. ``--conditions DIR...``: one row per condition (geometry, cost, characteristic speeds, suction,
    counterflow, Mach number).
 3. ``--drag-cost``: the cost of fix cfd/drag in the nozzle scene (condition B, first ``--steps``
    steps) on the shipped CFD grid against the surrogate grid, alternating, in one process.
 
     PYTHONPATH=python python benchmarks/bench_cfd.py --study cfd-B-coarse cfd-B-medium cfd-B-fine
+    PYTHONPATH=python python benchmarks/bench_cfd.py --on-mesh --study cfd-B-coarse cfd-B-medium cfd-B-fine
     PYTHONPATH=python python benchmarks/bench_cfd.py --drag-cost --steps 3000
     PYTHONPATH=python python benchmarks/bench_cfd.py --conditions cfd/cfd-A cfd/cfd-B ... cfd/cfd-G
 """
@@ -33,17 +36,36 @@ def peak_memory_mb(case: Path) -> float | None:
     return max(peaks) if peaks else None
 
 
-def study(dirs: list[str]) -> None:
+def mesh_sections(d: str) -> dict:
+    """The cross-sections on the mesh of a finished folder: from its summary, or computed from its
+    case/VTK (exports made before vortexfiber.cfd computed them) and stored in the summary."""
+    p = Path(d) / "summary.json"
+    s = json.loads(p.read_text())
+    if not s.get("mesh_section_speeds_m_s"):
+        from vortexfiber.cfd import export
+
+        vtus = sorted((Path(d) / "case" / "VTK").glob("*/internal.vtu"))
+        if not vtus:
+            raise SystemExit(f"{d}: no case/VTK/*/internal.vtu to compute the mesh sections from")
+        s["mesh_section_speeds_m_s"] = cfd.mesh_section_speeds(export.read_source(vtus[-1]))
+        p.write_text(json.dumps(s, indent=1, default=float) + "\n")
+    return {str(float(k)): v for k, v in s["mesh_section_speeds_m_s"].items()}
+
+
+def study(dirs: list[str], on_mesh: bool = False) -> None:
+    """The mesh study's table; on_mesh: the sections averaged on the CFD meshes themselves
+    (cfd.mesh_section_speeds) instead of the 0.1 mm field grid."""
     rows = []
     for d in dirs:
         s = json.loads((Path(d) / "summary.json").read_text())
-        rows.append((d, s))
-    ref = rows[-1][1]["section_speeds_m_s"]
+        sec = mesh_sections(d) if on_mesh else {str(float(k)): v for k, v in s["section_speeds_m_s"].items()}
+        rows.append((d, s, sec))
+    ref = rows[-1][2]
+    print(f"cross-sections {'on the CFD mesh' if on_mesh else 'on the 0.1 mm field grid'}")
     print("| run | mesh | cells | iterations | s/iteration | solve (min) | mesh (s) | export (s) | peak MB/rank | "
           "tip speed (m/s) | on the grid | " + " | ".join(f"y {float(y):+.1f}" for y in ref) + " | max dev. from last |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|" + "---:|" * len(ref) + "---:|")
-    for d, s in rows:
-        sec = s["section_speeds_m_s"]
+    for d, s, sec in rows:
         dev = max(abs(sec[y] - ref[y]) / ref[y] for y in ref)
         mem = peak_memory_mb(Path(d) / "case")
         print(f"| {Path(d).name} | {s['mesh']} | {s['mesh_info']['cells']} | {s['solve']['iterations']} | "
@@ -116,13 +138,15 @@ def drag_cost(steps: int, rounds: int) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--study", nargs="+", default=None)
+    ap.add_argument("--on-mesh", action="store_true",
+                    help="with --study: the cross-sections averaged on the CFD meshes, not on the field grid")
     ap.add_argument("--conditions", nargs="+", default=None, help="finished cfd folders, one row each")
     ap.add_argument("--drag-cost", action="store_true")
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
     if args.study:
-        study(args.study)
+        study(args.study, args.on_mesh)
     if args.conditions:
         conditions(args.conditions)
     if args.drag_cost:

@@ -164,6 +164,56 @@ def test_export_samples_the_cells_not_the_wall_points(tmp_path):
         field.resample(field.Source(P, pu, tets=src.tets), h, box, sampling="cell")
 
 
+def _hex_block(nx, ny, nz, h, shear=0.0):
+    """A block of nx x ny x nz hexahedra of size h (x sheared by shear * y), as a Source of
+    tetrahedra with one velocity per cell: u_x = 10 + cell layer index in y."""
+    P = np.array([[i * h + shear * j * h, j * h, k * h] for k in range(nz + 1) for j in range(ny + 1)
+                  for i in range(nx + 1)])
+
+    def pid(i, j, k):
+        return i + (nx + 1) * (j + (ny + 1) * k)
+
+    hexes, layer = [], []
+    for k in range(nz):
+        for j in range(ny):
+            for i in range(nx):
+                hexes.append([pid(i, j, k), pid(i + 1, j, k), pid(i + 1, j + 1, k), pid(i, j + 1, k),
+                              pid(i, j, k + 1), pid(i + 1, j, k + 1), pid(i + 1, j + 1, k + 1), pid(i, j + 1, k + 1)])
+                layer.append(j)
+    hexes = np.array(hexes)
+    from vortexfiber.field.sources import _SPLIT
+
+    tets = np.vstack([hexes[:, t] for t in _SPLIT["hexahedron"]])
+    lay = np.concatenate([np.array(layer)] * len(_SPLIT["hexahedron"]))
+    u = np.zeros((len(tets), 3))
+    u[:, 0] = 10.0 + lay
+    return field.Source(P, np.zeros((len(P), 3)), tets=tets, cell_values={"velocity": u})
+
+
+def test_mesh_sections_are_the_exact_area_average():
+    """The cross-section mean on the mesh (seed Fig. 10's surface average): every plane cuts the
+    block's whole cross-section (also through sheared cells, where the cuts are triangles and
+    quadrilaterals of every shape), each cell weighted by its cut area; a plane on a layer of
+    faces gives the mean of the two layers."""
+    h = 1e-4
+    src = _hex_block(4, 5, 3, h, shear=0.3)
+    for y in (0.37e-4, 1.5e-4, 2.9e-4, 4.99e-4):
+        np.testing.assert_allclose(cfd.section_areas(src.points, src.tets, y).sum(), 4 * h * 3 * h, rtol=1e-12)
+    s = cfd.mesh_section_speeds(src, (0.15, 0.37, 0.2, 0.499))
+    assert s[0.15] == pytest.approx(11.0, rel=1e-12)      # inside layer 1
+    assert s[0.37] == pytest.approx(13.0, rel=1e-12)      # inside layer 3
+    assert s[0.2] == pytest.approx(11.5, rel=1e-9)        # on the faces between layers 1 and 2
+    assert s[0.499] == pytest.approx(14.0, rel=1e-12)
+    # a cell-constant field that varies in x: the cut areas weight it
+    src.cell_values["velocity"][:, 0] = src.points[src.tets][:, :, 0].mean(axis=1) > 2 * h
+    a = cfd.section_areas(src.points, src.tets, 2.5e-4)
+    expect = (a * src.cell_values["velocity"][:, 0]).sum() / a.sum()
+    # (rel 1e-8: the section is the mean of the planes 1e-4 of a cell height either side)
+    assert cfd.mesh_section_speeds(src, (0.25,))[0.25] == pytest.approx(expect, rel=1e-8)
+    with pytest.raises(ValueError, match="misses the mesh"):
+        cfd.mesh_section_speeds(src, (1.0,))
+
+
 def test_explicit_cfd_dir_wins_over_the_shipped_field(tmp_path):
     """A sweep on another mesh level (--cfd-dir) must use that folder's field for B too, not the
     shipped one; without the folder, B falls back to the shipped field."""
@@ -228,6 +278,12 @@ def test_coarse_case_end_to_end(coarse):
     assert np.all(np.isfinite(g.velocity)) and np.all(np.isfinite(g.extra["k"]))
     assert np.all(g.velocity[g.mask < 0.5] == 0.0)          # zero in and beyond the walls
     assert 40 < s["characteristic_speed_m_s"]["monitor_tip_zone"] < 140
+    # the cross-sections on the mesh; the 0.2 mm grid's planes lie up to 0.1 mm off them, which moves
+    # its means by up to 9 % here (docs/cfd.md)
+    ms, gs = s["mesh_section_speeds_m_s"], s["section_speeds_m_s"]
+    assert list(ms) == list(gs) == list(cfd.SECTIONS_MM)
+    for y in ms:
+        assert abs(ms[y] - gs[y]) < 0.15 * gs[y], (y, ms[y], gs[y])
     for png in s["figures"]:
         assert pathlib.Path(png).stat().st_size > 10000
     # resumable: a second call reuses every stage

@@ -94,12 +94,11 @@ void FluidTally::add(const DragLaw &used, const double F[3], const double M[3],
   for (int d = 0; d < 3; d++) total[3 + d] += M[d];
   total[6] = std::max(total[6], r.Re);
   total[7] = std::min(total[7], std::min(r.tau_t, r.tau_r));
-  const double law = (double) drag_laws().index(used);
   if (r.Re > used.re_hi && r.Re > hi[0]) {
-    hi[0] = r.Re; hi[1] = id; hi[2] = law; hi[3] = step;
+    hi[0] = r.Re; hi[1] = id; hi[2] = (double) drag_laws().index(used); hi[3] = step;
   }
   if (r.Re > 0.0 && r.Re < used.re_lo && (lo[0] == 0.0 || r.Re < lo[0])) {
-    lo[0] = r.Re; lo[1] = id; lo[2] = law; lo[3] = step;
+    lo[0] = r.Re; lo[1] = id; lo[2] = (double) drag_laws().index(used); lo[3] = step;
   }
 }
 

@@ -23,7 +23,7 @@ DATA = pathlib.Path(__file__).resolve().parent / "data"
 SECTIONS_MM = (0.5, -0.5, -1.5, -2.5, -3.5)   # cross-sections of the mesh study (seed Fig. 10)
 
 __all__ = ["DEFAULT_JET_SPEED", "run", "shipped_field", "shipped_path", "CFDError", "OpenFOAMMissing", "INSTALL_HINT", "CaseSettings",
-           "write_case", "section_speeds", "characteristic_speed"]
+           "write_case", "section_speeds", "mesh_section_speeds", "characteristic_speed"]
 
 
 def shipped_path(condition: str = "B") -> pathlib.Path:
@@ -62,6 +62,64 @@ def section_speeds(g, ys_mm=SECTIONS_MM) -> dict[float, float]:
             raise ValueError(f"section y = {y} mm outside the grid")
         m = g.mask[:, j, :] > 0.5
         out[float(y)] = float(sp[:, j, :][m].mean())
+    return out
+
+
+def section_areas(points: np.ndarray, tets: np.ndarray, y: float) -> np.ndarray:
+    """The area (m^2) of the cut of each tetrahedron by the plane y (0 for the tetrahedra it
+    misses): a triangle where one vertex lies on one side, a quadrilateral where two do. A vertex
+    exactly on the plane counts as above it."""
+    d = points[tets][:, :, 1] - y                                  # (K, 4) signed heights
+    below = d < 0.0
+    nb = below.sum(axis=1)
+    area = np.zeros(len(tets))
+    order = np.argsort(d, axis=1, kind="stable")                   # lowest vertex first
+    v = np.take_along_axis(points[tets], order[:, :, None], axis=1)
+    h = np.take_along_axis(d, order, axis=1)
+
+    def cut(a, b):                                                 # the plane's point on edge a-b
+        t = (h[sel, a] / (h[sel, a] - h[sel, b]))[:, None]
+        return v[sel, a] + t * (v[sel, b] - v[sel, a])
+
+    for k in (1, 3):                                               # a triangle
+        sel = nb == k
+        if not sel.any():
+            continue
+        apex, others = (0, (1, 2, 3)) if k == 1 else (3, (0, 1, 2))
+        p0, p1, p2 = (cut(apex, o) for o in others)
+        area[sel] = 0.5 * np.linalg.norm(np.cross(p1 - p0, p2 - p0), axis=1)
+    sel = nb == 2                                                  # a quadrilateral: 0, 1 below
+    if sel.any():
+        q0, q1, q2, q3 = cut(0, 2), cut(0, 3), cut(1, 3), cut(1, 2)   # in order around it
+        area[sel] = 0.5 * np.linalg.norm(np.cross(q2 - q0, q3 - q1), axis=1)
+    return area
+
+
+def mesh_section_speeds(src, ys_mm=SECTIONS_MM) -> dict[float, float]:
+    """Area-weighted mean speed (m/s) on the cross-sections y (mm) of the CFD mesh itself: each
+    cell's own value (the solver's cell-centred solution) weighted by the area the plane cuts from
+    it, the surface average of the seed's mesh study. A section on a layer of cell faces is the
+    mean of its two sides (the plane moved by 1e-4 of the smallest cell height either way)."""
+    if src.tets is None or not src.cell_values:
+        raise ValueError(f"{src.name}: mesh_section_speeds needs the mesh's cells and cell values")
+    pts, tets = src.points, src.tets
+    sp = np.linalg.norm(src.cell_values["velocity"], axis=1)
+    ty = pts[tets][:, :, 1]
+    lo, hi = ty.min(axis=1), ty.max(axis=1)
+    out = {}
+    for y in ys_mm:
+        y0 = y * 1e-3
+        near = (lo <= y0 + 1e-9) & (hi >= y0 - 1e-9)
+        if not near.any():
+            raise ValueError(f"section y = {y} mm misses the mesh {src.name}")
+        eps = 1e-4 * float(np.min((hi - lo)[near][(hi - lo)[near] > 0]))
+        means = []
+        for yy in (y0 - eps, y0 + eps):
+            a = section_areas(pts, tets[near], yy)
+            if a.sum() <= 0.0:
+                raise ValueError(f"section y = {y} mm cuts no cell of the mesh {src.name}")
+            means.append(float((a * sp[near]).sum() / a.sum()))
+        out[float(y)] = 0.5 * (means[0] + means[1])
     return out
 
 
@@ -165,6 +223,9 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         "characteristic_speed_m_s": {"monitor_tip_zone": sol["tip_speed_m_s"], "monitor_plane": sol["plane_speed_m_s"],
                                      "grid_tip_zone": characteristic_speed(g, nozzle)},
         "section_speeds_m_s": section_speeds(g),
+        # the same on the mesh itself (exports before this was added: None)
+        "mesh_section_speeds_m_s": ({float(k): v for k, v in ex["mesh_section_speeds_m_s"].items()}
+                                    if ex.get("mesh_section_speeds_m_s") else None),
         "flow": flow_checks(g, nozzle, flux), "mach": mach(g),
         "jet_total_pressure_gauge_Pa": _jet_pressure(case, jet_speed),
         "field": str(field_p), "field_mb": field_p.stat().st_size / 1e6,
@@ -215,8 +276,11 @@ def summary_text(s: dict) -> str:
         f"counterflow on the axis just above the spindle inlet: {f['counterflow_above_spindle_inlet']}; swirl sense "
         f"{f['swirl_sense_about_plus_y']:+.0f} (jets {f['jets_swirl_sense']:+.0f})",
         "axis u_y (m/s) at y (mm): " + ", ".join(f"{k}: {v:+.1f}" for k, v in f["axis_uy_m_s"].items()),
-        "cross-section mean speeds (m/s) at y (mm): " + ", ".join(f"{k:+.1f}: {v:.1f}"
-                                                                  for k, v in s["section_speeds_m_s"].items()),
+        "cross-section mean speeds (m/s) at y (mm), on the field grid: " + ", ".join(
+            f"{float(k):+.1f}: {v:.1f}" for k, v in s["section_speeds_m_s"].items()),
+        "the same on the CFD mesh (area-weighted cell values): " + (", ".join(
+            f"{float(k):+.1f}: {v:.1f}" for k, v in s["mesh_section_speeds_m_s"].items())
+            if s.get("mesh_section_speeds_m_s") else "not computed (an older export)"),
         f"Mach number (incompressible field, air 293 K): max {ma['max']:.2f}; Ma > 0.3 in "
         f"{ma['fluid_volume_fraction_above_0.3']:.1%} of the fluid ({ma['volume_above_0.3_mm3']:.1f} mm^3)"
         + _where(ma['where_above_0.3']),

@@ -111,9 +111,14 @@ def export(case: pathlib.Path, nozzle: geometry.Nozzle, nprocs: int, spacing: fl
     t2 = time.perf_counter()
     g = to_grid(src, nozzle, spacing, sampling=sampling)
     t3 = time.perf_counter()
+    from . import mesh_section_speeds
+
+    sections = mesh_section_speeds(src)
     info = {"vtu": str(vtu), "vtu_points": len(src.points), "tets": len(src.tets), "grid_shape": list(g.shape),
             "spacing": spacing, "sampling": sampling, "fluid_points": int(g.mask.sum()),
-            "seconds": {"reconstruct_foamToVTK": t1 - t0, "read_vtu": t2 - t1, "resample": t3 - t2}}
+            "mesh_section_speeds_m_s": sections,
+            "seconds": {"reconstruct_foamToVTK": t1 - t0, "read_vtu": t2 - t1, "resample": t3 - t2,
+                        "mesh_sections": time.perf_counter() - t3}}
     say(f"export: {len(src.points)} mesh points -> grid {g.shape} at {spacing * 1e3:.2f} mm "
         f"({info['fluid_points']} fluid points) in {t3 - t0:.0f} s")
     return g, info
