@@ -128,10 +128,9 @@ double hertz_contact_time(double m, double R, double Estar, double V)
 void coulomb_force(double Fn, double friction, double slip, const double ut[3], double kt,
                    double dt, double Ft[3])
 {
-  Ft[0] = Ft[1] = Ft[2] = 0.0;
   if (slip <= 0.0) return;
   const double mag = std::min(friction * Fn, slip / (kt * dt));
-  scale3(-mag / slip, ut, Ft);
+  axpy3(-mag / slip, ut, Ft);    // adds (-mag / slip) ut[k] to Ft[k]
 }
 
 double HertzDamping::rebound(double alpha, double *xmax)

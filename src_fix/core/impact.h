@@ -56,6 +56,7 @@ struct ImpactResult {
 // (sticking, eq. 38-39: |u_t| <= (1 + m R^2 / I) f (1 + e_n) |v_n|, i.e. the critical angle of
 // eq. 40 with 7/2 for a solid sphere), else the impulse is f J_n against the slip (sliding,
 // eq. 34-35). Spin changes by (-R n) x J_t / I.
+// impact and rod_impact are state updates (v, w changed in place), not loads added to outputs.
 ImpactResult impact(double m, double R, double I, const double n[3], double v[3], double w[3],
                     double en, double friction);
 
@@ -95,7 +96,8 @@ constexpr int HERTZ_STEPS = 20;
 
 // Coulomb friction against the slip u_t (|u_t| = slip) of the contact point: magnitude
 // f F_n (F_n >= 0, the clamped normal force), capped at slip / (k_t dt) so that one step stops
-// the slip instead of reversing it (k_t = 1/m + R^2/I). Ft is set (0 when slip = 0).
+// the slip instead of reversing it (k_t = 1/m + R^2/I). Adds the force into Ft (as the
+// bead-rod kernels of beadrod.h, never zeroes it; nothing when slip = 0).
 void coulomb_force(double Fn, double friction, double slip, const double ut[3], double kt,
                    double dt, double Ft[3]);
 

@@ -467,11 +467,15 @@ void hertz_wall_force(const HertzDamping &damping, double estar, double friction
   // never pulls: the clamped force is also the friction's normal force
   const double Fn = hertz_normal_force(kn, m, damping.alpha(en), delta, vn);
   // Coulomb friction on the slip of the contact point, capped to stop the slip in one step
-  double rc[3], ut[3], Ft[3];
+  double rc[3], ut[3], Ft[3] = {0.0, 0.0, 0.0}, Tl[3];
   const double slip = contact_slip(R, n, v, w, rc, ut);
   coulomb_force(Fn, friction, slip, ut, 1.0 / m + R * R / I, dt, Ft);
-  for (int k = 0; k < 3; k++) F[k] = Fn * n[k] + Ft[k];
-  cross3(rc, Ft, T);
+  cross3(rc, Ft, Tl);
+  // the complete local force and torque, added once
+  for (int k = 0; k < 3; k++) {
+    F[k] += Fn * n[k] + Ft[k];
+    T[k] += Tl[k];
+  }
 }
 
 HertzStart hertz_start(const HertzDamping &damping, double estar, double m, double R, double vin,

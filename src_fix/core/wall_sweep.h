@@ -154,7 +154,8 @@ bool rod_point(const double xi[3], const double xj[3], const double vi[3], const
 
 // Hertz spring-dashpot with Coulomb friction of a sphere (or a rod's contact point: mass m,
 // inertia I) of radius R on a wall of unit normal n at overlap delta, moving with v and
-// spinning with w; e_n from the contact's impact speed vimpact. F: force, T: torque.
+// spinning with w; e_n from the contact's impact speed vimpact. Adds the force into F and the
+// torque into T (as the bead-rod kernels of beadrod.h, never zeroes them).
 void hertz_wall_force(const HertzDamping &damping, double estar, double friction, double R,
                       double m, double I, const double n[3], double delta, const double v[3],
                       const double w[3], double vimpact, double vy, double dt, double F[3],

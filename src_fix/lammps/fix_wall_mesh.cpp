@@ -47,7 +47,13 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int NGLOBAL = 2;       // restart_global header: number of walls, number of triangles
+// the contact code's messages by LAMMPS's error calls
+struct Report : vf::WallReport {
+  Error *error;
+  explicit Report(Error *e) : error(e) {}
+  void warning(const std::string &msg) override { error->warning(FLERR, msg); }
+  void one(const std::string &msg) override { error->one(FLERR, msg); }
+};
 
 bool is_stl(const std::string &s)
 {
@@ -61,9 +67,8 @@ bool is_stl(const std::string &s)
 /* ---------------------------------------------------------------------- */
 
 FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), model(vf::WallContact::IMPULSE), vymode(VY_SPHERE), startcheck(1),
-    scale(1.0), core(0.5), estar(0.0), vy_sphere(0.0), rmax(0.0), index_built(0), rods(1),
-    rods_active(0), warned_core(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
+    Fix(lmp, narg, arg), startcheck(1), scale(1.0), rmax(0.0), index_built(0), rods(1),
+    rods_active(0), nmax_v(0), vimpact(nullptr), fcache(nullptr), nmax_rod(0), xleg(nullptr),
     legtau(nullptr), dbuf(nullptr), rodmoved(nullptr), rodstate(nullptr), nmax_c(0),
     usecache(1), ccount(nullptr), clist(nullptr), cdist(nullptr), cref(nullptr), rodclear(nullptr), travel(nullptr),
     wall_time(0.0), nmax_f(0), fsave(nullptr)
@@ -71,6 +76,9 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 4) vf_lammps::missing_args(FLERR, "fix wall/mesh", error);
 
   int iarg = 3;
+  std::vector<std::string> &files = contacts.files;
+  vf::ImpactMaterial &mat = contacts.mat;
+  double &core = contacts.core;
   while (iarg < narg && is_stl(arg[iarg])) files.emplace_back(arg[iarg++]);
   if (files.empty())
     error->all(FLERR, "Fix wall/mesh needs at least one STL file (*.stl), got {}", arg[3]);
@@ -108,7 +116,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       const vf::WallModel *m = vf::wall_models().find(arg[iarg + 1]);
       if (!m) error->all(FLERR, "Fix wall/mesh: {}", vf::wall_models().unknown(arg[iarg + 1]));
-      model = m->contact;
+      contacts.hertz = m->contact == vf::WallContact::HERTZ;
       iarg += 2;
     } else if (key == "wall") {
       need(2);
@@ -131,8 +139,8 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "vy") {
       need(1);
       const std::string m = arg[iarg + 1];
-      if (m == "sphere") vymode = VY_SPHERE;
-      else if (m == "mass") vymode = VY_MASS;
+      if (m == "sphere") contacts.vy_mass = false;
+      else if (m == "mass") contacts.vy_mass = true;
       else error->all(FLERR, "Fix wall/mesh vy must be sphere or mass, got {}", m);
       iarg += 2;
     } else if (key == "core") {
@@ -216,13 +224,8 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   walls.friction = mat.friction;
   walls.usecache = usecache != 0;
 
-  estar = vf::equivalent_modulus(mat);
-  vy_sphere = vf::yield_velocity_sphere(mat.yield, estar, mat.rho);
-  if (hertz()) damping = std::make_unique<vf::HertzDamping>();
-
-  // per wall: impacts and impulse (x, y, z); then the rod impacts of all walls
-  tally.assign(4 * files.size() + 1, 0.0);
-  tally_all.assign(4 * files.size() + 1, 0.0);
+  // E*, V_y, the damping table; per wall: impacts and impulse (x, y, z); then the rod impacts
+  contacts.init();
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -319,14 +322,6 @@ void FixWallMesh::build_index()
                    walls.triangles().size(), walls.index().nbins(), walls.index().bin_size());
 }
 
-/* ---------------------------------------------------------------------- */
-
-double FixWallMesh::yield_velocity(int i) const
-{
-  if (vymode == VY_SPHERE) return vy_sphere;
-  return vf::yield_velocity_mass(mat.yield, estar, atom->radius[i], atom->rmass[i]);
-}
-
 /* ----------------------------------------------------------------------
    refuse beads that overlap a wall or sit behind it (normals point into the fluid)
 ------------------------------------------------------------------------- */
@@ -356,15 +351,8 @@ void FixWallMesh::check_start()
   if (bad == badall) std::copy(info, info + 6, mine);
   MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
   const int kind = (int) std::lround(all[5]) % 10, wall = (int) std::lround(all[5]) / 10;
-  if (kind == 1)
-    error->all(FLERR,
-               "Fix wall/mesh: bead {} at ({:.6g}, {:.6g}, {:.6g}) starts inside wall {}: it "
-               "overlaps a triangle (distance {:.6g} < radius {:.6g})",
-               (long) badall, all[0], all[1], all[2], files[wall], all[3], all[4]);
-  error->all(FLERR,
-             "Fix wall/mesh: bead {} at ({:.6g}, {:.6g}, {:.6g}) starts inside wall {}: it is "
-             "behind the triangles (their normals point into the fluid); use 'check no' to allow",
-             (long) badall, all[0], all[1], all[2], files[wall]);
+  error->all(FLERR, vf::bead_start_error(kind, (long long) badall, all, contacts.files[wall],
+                                         all[3], all[4]));
 }
 
 /* ----------------------------------------------------------------------
@@ -387,7 +375,7 @@ void FixWallMesh::check_rods_start()
       if (j < 0) continue;    // reported by the first step
       j = domain->closest_image(i, j);
       if (!(atom->mask[j] & groupbit)) continue;
-      const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
+      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
       double d;
       int t;
       if (walls.rod_starts_across(x[i], x[j], R, d, t) && (double) tag[i] < bad) {
@@ -402,12 +390,8 @@ void FixWallMesh::check_rods_start()
   double mine[4] = {0, 0, 0, 0}, all[4];
   if (bad == badall) std::copy(info, info + 4, mine);
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  error->all(FLERR,
-             "Fix wall/mesh: the rod from bead {} to bead {} starts across an edge of wall {}: its "
-             "axis passes {:.6g} m from it, inside the rod's radius {:.6g} m; use 'check no' to "
-             "allow",
-             (long) badall, (long) std::lround(all[0]), files[(int) std::lround(all[3])], all[1],
-             all[2]);
+  error->all(FLERR, vf::rod_start_error((long long) badall, std::lround(all[0]),
+                                       contacts.files[(int) std::lround(all[3])], all[1], all[2]));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -424,7 +408,7 @@ void FixWallMesh::setup(int /*vflag*/)
   if (frame) instant_to_body(wall_time);
   if (startcheck) check_start();
   if (startcheck && rods_active) check_rods_start();
-  warned_core = 0;
+  contacts.warned_core = 0;
   if (hertz()) {
     contact_forces(1);
     if (rods_active) rod_forces(1);
@@ -509,45 +493,13 @@ bool FixWallMesh::rod_far(int i, int m, int j, double R)
 void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
 {
   // per impact: the counts, the hertz contact bookkeeping and the tallied impulse
-  struct Hooks : vf::ImpactHooks {
-    FixWallMesh &fix;
-    int i;
-    Hooks(FixWallMesh &f, int bead) : fix(f), i(bead) {}
-    void touch(int t, double vn) override
-    {
-      const int wall = fix.walls.triangles()[t].wall;
-      if (fix.hertz() && fix.vimpact[i] > 0.0) {
-        // the bead went through the soft shell while in a contact: counted with that contact
-        if (!fix.warned_core) {
-          fix.warned_core = 1;
-          fix.error->warning(FLERR,
-                             "Fix wall/mesh: bead {} hit the hard core (radius {} R) of wall {} at "
-                             "{:.4g} m/s while in a Hertz contact (impact speed {:.4g} m/s): its "
-                             "overlap passed the soft shell (too fast an impact, or a corner, where "
-                             "only the nearest wall acts); the rebound is below e_n",
-                             (long) fix.atom->tag[i], fix.core, fix.files[wall], vn, fix.vimpact[i]);
-        }
-        return;
-      }
-      // hertz: the soft shell was crossed within one step, a contact starts at the hard core
-      if (fix.hertz())
-        fix.hertz_contact_start(i, std::max(vn, 1e-30), wall, " (its hard core, within one step)");
-      fix.tally[4 * wall] += 1.0;
-    }
-    void impulse(int t, const double J[3], const double (*R)[3]) override
-    {
-      fix.tally_impulse(fix.walls.triangles()[t].wall, J, R);
-    }
-  } hooks(*this, i);
+  Report report(error);
+  const vf::ContactBead cb = bead(i);
+  vf::BeadImpacts hooks(contacts, walls, cb, update->dt, pose(), report);
   vf::SweepBead b{atom->x[i], atom->v[i], atom->omega[i], atom->radius[i], atom->rmass[i],
-                  &travel[i], yield_velocity(i), motion.rotating() ? fsave[i] : nullptr};
-  vf::WallStep turn;
-  if (motion.rotating()) {
-    turn.motion = &motion;
-    turn.t0 = step_t0;
-    for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) turn.R[r][c] = frame_R[r][c];
-  }
+                  &travel[i], contacts.yield_velocity(atom->radius[i], atom->rmass[i]),
+                  motion.rotating() ? fsave[i] : nullptr};
+  const vf::WallStep turn = vf::turning_step(motion, step_t0, frame_R);
   vf::BeadCache bc = bead_cache(i);
   tau = walls.sweep(b, bc, p0, tau, update->dt, motion.rotating() ? &turn : nullptr, hooks);
   if (rods_active) {
@@ -572,26 +524,28 @@ void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
    result does not depend on the number of ranks.
 ------------------------------------------------------------------------- */
 
+// the rod of bond m of owned bead i if this rank handles it: its other bead, else -1
+int FixWallMesh::partner(int i, int m)
+{
+  const tagint *tag = atom->tag;
+  if (atom->bond_type[i][m] <= 0) return -1;    // a broken bond is no rod
+  const tagint tj = atom->bond_atom[i][m];
+  if (!force->newton_bond && tag[i] > tj) return -1;    // stored twice: the lower ID handles it
+  int j = atom->map(tj);
+  if (j < 0)
+    error->one(FLERR, "Fix wall/mesh: bead {} of the rod {}-{} is missing on this rank: "
+                      "increase comm_modify cutoff beyond the longest rod",
+               (long) tj, (long) tag[i], (long) tj);
+  // without periodicity j is the only copy
+  if (domain->xperiodic || domain->yperiodic || domain->zperiodic) j = domain->closest_image(i, j);
+  return (atom->mask[j] & groupbit) ? j : -1;
+}
+
 void FixWallMesh::rod_contacts()
 {
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
-  const int newton_bond = force->newton_bond;
-  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
-  // the rod of bond m of bead i if this rank handles it: its other bead, else -1
-  auto partner = [&](int i, int m) {
-    if (atom->bond_type[i][m] <= 0) return -1;    // a broken bond is no rod
-    const tagint tj = atom->bond_atom[i][m];
-    if (!newton_bond && tag[i] > tj) return -1;    // stored twice: the lower ID handles it
-    int j = atom->map(tj);
-    if (j < 0)
-      error->one(FLERR, "Fix wall/mesh: bead {} of the rod {}-{} is missing on this rank: "
-                        "increase comm_modify cutoff beyond the longest rod",
-                 (long) tj, (long) tag[i], (long) tj);
-    if (periodic) j = domain->closest_image(i, j);    // without periodicity j is the only copy
-    return (mask[j] & groupbit) ? j : -1;
-  };
   // first, whether any rod can reach a rod edge in this step at all (rod_far): if none can,
   // the passes below would find no touch
   vf_lammps::forward_comm(comm, this);
@@ -602,7 +556,7 @@ void FixWallMesh::rod_contacts()
     for (int m = 0; m < atom->num_bond[i]; m++) {
       const int j = partner(i, m);
       if (j < 0) continue;
-      const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
+      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
       const int isnear = rod_far(i, m, j, R) ? 0 : 1;
       near |= isnear;
       rodlist.push_back({i, j, m, (int) (std::min(tag[i], atom->bond_atom[i][m]) % 2), isnear});
@@ -614,7 +568,6 @@ void FixWallMesh::rod_contacts()
 
   int nmoved = 0;    // beads changed by rod impacts in the first round, on this rank
   for (int pass = 0; pass < 4; pass++) {
-    const int colour = pass % 2;
     if (pass == 2) {
       // no rod impact anywhere in the first round: the second would find none either
       int any = nmoved;
@@ -624,35 +577,15 @@ void FixWallMesh::rod_contacts()
     if (pass > 0) vf_lammps::forward_comm(comm, this);    // pass 0: the ghosts are current from above
     const int nall = nlocal + atom->nghost;
     if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
-    for (const auto &rod : rodlist) {
-      if (rod[3] != colour) continue;
-      const int i = rod[0], j = rod[1];
-      const bool moved = rodmoved[i] != 0.0 || rodmoved[j] != 0.0;
-      // second round: only rods a first-round impact changed (the others would repeat it)
-      if (pass >= 2 && !moved) continue;
-      // far from every rod edge at the start of the step, and neither bead changed since
-      if (!moved && !rod[4]) continue;
-      rod_one(i, j, rod[2]);
-    }
+    // second round: only rods a first-round impact changed (the others would repeat it)
+    for (const auto &rod : rodlist)
+      if (vf::rod_in_pass(rod, pass, rodmoved)) rod_one(rod.i, rod.j, rod.m);
     vf_lammps::reverse_comm(comm, this);
     for (int i = 0; i < nlocal; i++) {
-      double *db = dbuf[i];
-      if (db[DCOUNT] == 0.0) continue;
+      double p0[3], tau;
+      if (!vf::rod_changes(dbuf[i], xleg[i], atom->v[i], atom->omega[i], p0, tau)) continue;
       nmoved++;
       rodmoved[i] = 1.0;
-      for (int k = 0; k < 3; k++) {
-        atom->v[i][k] += db[DVX + k];
-        atom->omega[i][k] += db[DWX + k];
-      }
-      double p0[3];
-      double tau = db[DTAU];
-      if (db[DCOUNT] == 1.0) {
-        for (int k = 0; k < 3; k++) p0[k] = xleg[i][k] + db[DPX + k];
-      } else {
-        // two rods of one colour touched this bead (IDs not in fiber order): it stays
-        vf::copy3(xleg[i], p0);
-        tau = 0.0;
-      }
       sweep_bead(i, p0, tau);
     }
   }
@@ -665,75 +598,10 @@ void FixWallMesh::rod_contacts()
 
 int FixWallMesh::rod_one(int i, int j, int m)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const double Rb = std::min(radius[i], radius[j]);
-  const double R = Rb * (hertz() ? core : 1.0);
-  if (rod_far(i, m, j, R)) return 0;
-  vf::RodTouch touch;
-  if (!walls.rod_first_touch(xleg[i], x[i], xleg[j], x[j], v[i], v[j], R, touch)) return 0;
-  double da[3], db[3];
-  vf::sub3(x[i], xleg[i], da);
-  vf::sub3(x[j], xleg[j], db);
-  const double u = touch.u, s = touch.s;
-  const double *nbest = touch.n;
-  const int wall = walls.triangles()[touch.tri].wall;
-  const double mi = rmass[i], mj = rmass[j];
-  const double Ii = 0.4 * mi * radius[i] * radius[i], Ij = 0.4 * mj * radius[j] * radius[j];
-  double vi[3], vj[3], wi[3], wj[3];
-  vf::copy3(v[i], vi); vf::copy3(v[j], vj);
-  vf::copy3(omega[i], wi); vf::copy3(omega[j], wj);
-  double vc[3];
-  for (int k = 0; k < 3; k++) vc[k] = (1.0 - u) * vi[k] + u * vj[k];
-  const double vn = -vf::dot3(vc, nbest);
-  const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, u);
-  const double vy = vymode == VY_SPHERE ? vy_sphere
-                                        : vf::yield_velocity_mass(mat.yield, estar, Rb, ms);
-  int counted = 1;
-  if (hertz()) {
-    const int slot = rod_slot(i, (double) atom->tag[j], 1);
-    double *rs = &rodstate[i][slot * NRS];
-    if (rs[RVIMP] > 0.0) {
-      // through the soft shell while in a contact: counted with that contact
-      counted = 0;
-      if (!warned_core) {
-        warned_core = 1;
-        error->warning(FLERR,
-                       "Fix wall/mesh: the rod {}-{} hit the hard core (radius {} R) of wall {} at "
-                       "{:.4g} m/s while in a Hertz contact (impact speed {:.4g} m/s): the rebound "
-                       "is below e_n",
-                       (long) atom->tag[i], (long) atom->tag[j], core, files[wall], vn,
-                       rs[RVIMP]);
-      }
-    } else {
-      rod_contact_start(i, (double) atom->tag[j], ms, Rb, std::max(vn, 1e-30), wall,
-                        " (its hard core, within one step)");
-    }
-  }
-  const double en = vf::restitution(vn, vy);
-  const vf::ImpactResult res =
-      vf::rod_impact(mi, mj, Ii, Ij, u, Rb, nbest, vi, vj, wi, wj, en, mat.friction);
-  // changes: both beads back to their poses at the touch, the rest of their legs to go
-  const int bead[2] = {i, j};
-  const double *dpos[2] = {da, db};
-  const double *vnew[2] = {vi, vj}, *wnew[2] = {wi, wj};
-  for (int e = 0; e < 2; e++) {
-    const int b = bead[e];
-    double *d = dbuf[b];
-    for (int k = 0; k < 3; k++) {
-      d[DPX + k] += s * dpos[e][k];
-      d[DVX + k] += vnew[e][k] - v[b][k];
-      d[DWX + k] += wnew[e][k] - omega[b][k];
-    }
-    d[DTAU] += (1.0 - s) * legtau[b];
-    d[DCOUNT] += 1.0;
-  }
-  if (counted) {
-    tally[4 * wall] += 1.0;
-    tally[4 * files.size()] += 1.0;
-  }
-  tally_impulse(wall, res.J);
-  return 1;
+  if (rod_far(i, m, j, contacts.rod_radius(atom->radius[i], atom->radius[j]))) return 0;
+  Report report(error);
+  return contacts.rod_touch(walls, bead(i), bead(j), rodstate[i], update->dt, pose(), report) ? 1
+                                                                                               : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -816,7 +684,7 @@ void FixWallMesh::post_force(int)
 void FixWallMesh::stop_on_hertz_error()
 {
   std::string msg;
-  msg.swap(hertz_error);    // a later run starts clean
+  msg.swap(contacts.hertz_error);    // a later run starts clean
   if (comm->nprocs == 1) {
     if (!msg.empty()) error->all(FLERR, msg);
     return;
@@ -833,317 +701,101 @@ void FixWallMesh::stop_on_hertz_error()
 }
 
 /* ----------------------------------------------------------------------
-   soft Hertz spring-dashpot on the nearest feature, same e_n as the impulse model.
-   At a run's setup (setup = 1) no time passes: the impulse is not tallied, and a bead that has
-   not moved since the last evaluation (same step, same position: a following run or a
-   restart) gets the force of that evaluation again. Recomputing it would use the velocity at
-   the end of the step instead of the half-step velocity the step used, and change the
-   trajectory.
+   soft Hertz spring-dashpot on the nearest feature, same e_n as the impulse model
+   (vf::WallContacts::bead_force). At a run's setup (setup = 1) no time passes: the impulse is
+   not tallied, and a bead that has not moved since the last evaluation (same step, same
+   position: a following run or a restart) gets the force of that evaluation again.
 ------------------------------------------------------------------------- */
 
 void FixWallMesh::contact_forces(int setup)
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega,
-         **torque = atom->torque;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int nlocal = atom->nlocal;
-  const double dt = update->dt;
+  Report report(error);
   const double step = (double) update->ntimestep;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    double *fc = fcache[i];
-    // a contact recorded by an earlier run (or a restart): check it against this run's step
-    if (setup && vimpact[i] > 0.0) {
-      int k, feat;
-      double c[3];
-      if (walls.nearest(x[i], radius[i], k, c, feat) >= 0.0)
-        hertz_contact_start(i, vimpact[i], walls.triangles()[k].wall,
-                            " (a contact carried into this run)");
-    }
-    if (setup && vimpact[i] > 0.0 && fc[CSTEP] == step && fc[CXX] == x[i][0] &&
-        fc[CXY] == x[i][1] && fc[CXZ] == x[i][2]) {
-      for (int c2 = 0; c2 < 3; c2++) {
-        f[i][c2] += fc[CFX + c2];
-        torque[i][c2] += fc[CTX + c2];
-      }
-      continue;
-    }
-    const double R = radius[i], m = rmass[i], I = 0.4 * m * R * R;
-    int k;
-    double n[3], delta;
-    if (!walls.bead_contact(x[i], R, n, delta, k)) {
-      vimpact[i] = 0.0;
-      fc[CSTEP] = -1.0;
-      continue;
-    }
-    const int wall = walls.triangles()[k].wall;
-    if (vimpact[i] == 0.0) {    // a new contact: its impact speed sets e_n
-      hertz_contact_start(i, std::max(-vf::dot3(v[i], n), 1e-30), wall, "");
-      tally[4 * wall] += 1.0;
-    }
-    double F[3], tq[3];
-    vf::hertz_wall_force(*damping, estar, mat.friction, R, m, I, n, delta, v[i], omega[i],
-                         vimpact[i], yield_velocity(i), dt, F, tq);
-    vf::add3(f[i], F, f[i]);
-    vf::add3(torque[i], tq, torque[i]);
-    for (int c2 = 0; c2 < 3; c2++) {
-      fc[CFX + c2] = F[c2];
-      fc[CTX + c2] = tq[c2];
-      fc[CXX + c2] = x[i][c2];
-    }
-    fc[CSTEP] = step;
-    if (setup) continue;
-    double J[3];
-    for (int c2 = 0; c2 < 3; c2++) J[c2] = F[c2] * dt;
-    tally_impulse(wall, J);
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit)
+      contacts.bead_force(walls, bead(i), setup, step, update->dt, pose(), report);
 }
 
-/* ----------------------------------------------------------------------
-   hertz: a contact starts (or is carried into a run) at normal speed vin. Records vin, which
-   sets e_n for the whole contact, and stops if the step does not resolve the contact time
-   t_c = 2.87 (m^2 / (R E*^2 V))^(1/5) in HERTZ_STEPS steps: an unresolved spring-dashpot
-   creates energy. Warns (once a run) if the overlap would reach the hard core.
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
-void FixWallMesh::hertz_contact_start(int i, double vin, int wall, const char *where)
+vf::ContactBead FixWallMesh::bead(int i)
 {
-  vimpact[i] = vin;
-  const double R = atom->radius[i], dt = update->dt;
-  const vf::HertzStart h =
-      vf::hertz_start(*damping, estar, atom->rmass[i], R, vin, yield_velocity(i), core, dt);
-  const double tc = h.tc, en = h.en, top = h.top;
-  if (h.coarse && hertz_error.empty())
-    hertz_error = fmt::format(
-        "Fix wall/mesh: bead {} hits wall {} at {:.4g} m/s{}: its Hertz contact lasts "
-        "{:.3g} s, {:.3g} time steps of {:.3g} s; model hertz needs {} steps per contact: "
-        "use timestep {:.3g} s or smaller (or model impulse)",
-        (long) atom->tag[i], files[wall], vin, where, tc, tc / dt, dt, vf::HERTZ_STEPS, h.need);
-  if (h.below_emin)
-    error->one(FLERR,
-               "Fix wall/mesh: bead {} at {:.4g} m/s against wall {}: e_n = {:.4g} is below the "
-               "smallest restitution model hertz represents ({:.4g}): use model impulse",
-               (long) atom->tag[i], vin, files[wall], en, damping->emin());
-  if (h.beyond_core && !warned_core) {
-    warned_core = 1;
-    // a core whose shell holds the overlap with 5 % to spare, else none fits
-    const std::string cure = h.fit > 0.0
-        ? fmt::format("core {:.2f} or smaller, or model impulse", h.fit)
-        : std::string("model impulse");
-    error->warning(FLERR,
-                   "Fix wall/mesh: bead {} at {:.4g} m/s against wall {}: its Hertz overlap "
-                   "would reach {:.3g} m, beyond the soft shell (1 - core) R = {:.3g} m; the hard "
-                   "core takes over and the rebound is below e_n = {:.4g}: use {}",
-                   (long) atom->tag[i], vin, files[wall], top, (1.0 - core) * R, en, cure);
-  }
+  const vf::BeadArrays a{atom->x, atom->v, atom->omega, atom->f, atom->torque, atom->radius,
+                         atom->rmass, vimpact, fcache, xleg, legtau, dbuf};
+  return a.bead(i, (long long) atom->tag[i]);
 }
 
 /* ----------------------------------------------------------------------
-   hertz rod state: the slot of bead i's rod to bead tj (create = 1: a free slot if none)
-------------------------------------------------------------------------- */
-
-int FixWallMesh::rod_slot(int i, double tj, int create)
-{
-  for (int k = 0; k < RSLOTS; k++)
-    if (rodstate[i][k * NRS + RPART] == tj) return k;
-  if (!create) return -1;
-  for (int k = 0; k < RSLOTS; k++)
-    if (rodstate[i][k * NRS + RPART] == 0.0) {
-      double *rs = &rodstate[i][k * NRS];
-      for (int c = 0; c < NRS; c++) rs[c] = 0.0;
-      rs[RPART] = tj;
-      rs[RSTEP] = -1.0;
-      return k;
-    }
-  error->one(FLERR, "Fix wall/mesh: bead {} handles more than {} rods in Hertz contact at once: "
-                    "a fiber is an unbranched chain", (long) atom->tag[i], RSLOTS);
-  return -1;
-}
-
-/* ----------------------------------------------------------------------
-   hertz: a rod contact starts (or is carried into a run) at normal speed vin: as
-   hertz_contact_start for a bead, with the contact point's mass m* and the rod radius
-------------------------------------------------------------------------- */
-
-void FixWallMesh::rod_contact_start(int i, double tj, double ms, double R, double vin, int wall,
-                                    const char *where)
-{
-  const int slot = rod_slot(i, tj, 1);
-  rodstate[i][slot * NRS + RVIMP] = vin;
-  const double dt = update->dt;
-  const double vy = vymode == VY_SPHERE ? vy_sphere
-                                        : vf::yield_velocity_mass(mat.yield, estar, R, ms);
-  const vf::HertzStart h = vf::hertz_start(*damping, estar, ms, R, vin, vy, core, dt);
-  const double tc = h.tc, en = h.en;
-  if (h.coarse && hertz_error.empty())
-    hertz_error = fmt::format(
-        "Fix wall/mesh: the rod {}-{} hits wall {} at {:.4g} m/s{}: its Hertz contact lasts "
-        "{:.3g} s, {:.3g} time steps of {:.3g} s; model hertz needs {} steps per contact: "
-        "use timestep {:.3g} s or smaller (or model impulse)",
-        (long) atom->tag[i], (long) tj, files[wall], vin, where, tc, tc / dt, dt,
-        vf::HERTZ_STEPS, h.need);
-  if (h.below_emin)
-    error->one(FLERR,
-               "Fix wall/mesh: the rod {}-{} at {:.4g} m/s against wall {}: e_n = {:.4g} is below "
-               "the smallest restitution model hertz represents ({:.4g}): use model impulse",
-               (long) atom->tag[i], (long) tj, vin, files[wall], en, damping->emin());
-}
-
-/* ----------------------------------------------------------------------
-   hertz rod-edge contact: the spring-dashpot of the beads (same e_n law) at the rod's nearest
-   open or convex edge point inside the rod, with the contact point's m*, I* (vf::rod_impact)
-   and the rod radius; force and spin torque shared (1 - u) : u by the two beads. All rods are
-   evaluated from the same state (forces add), the ghost bead's share goes to its owner by
-   reverse comm. Setup: as for beads, a rod whose beads have not moved since the last
-   evaluation gets that force again.
+   hertz rod-edge contact (vf::WallContacts::rod_force): the spring-dashpot at the rod's
+   nearest open or convex edge point inside the rod, force and spin torque shared (1 - u) : u
+   by the two beads. All rods are evaluated from the same state (forces add), the ghost bead's
+   share goes to its owner by reverse comm. Setup: as for beads, a rod whose beads have not
+   moved since the last evaluation gets that force again.
 ------------------------------------------------------------------------- */
 
 void FixWallMesh::rod_forces(int setup)
 {
   grow_rod_buffers();
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
   const double step = (double) update->ntimestep;
   // post_integrate's legs are over; forward comm carries the ghosts' velocities and spins
   for (int i = 0; i < nlocal; i++) {
     legtau[i] = rodmoved[i] = 0.0;
-    vf::copy3(x[i], xleg[i]);
+    vf::copy3(atom->x[i], xleg[i]);
   }
   vf_lammps::forward_comm(comm, this);
   const int nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NDBUF; k++) dbuf[i][k] = 0.0;
-  auto share = [&](int i, int j, double u, const double F[3], const double T[3]) {
-    for (int k = 0; k < 3; k++) {
-      dbuf[i][DPX + k] += (1.0 - u) * F[k];
-      dbuf[i][DVX + k] += (1.0 - u) * T[k];
-      dbuf[j][DPX + k] += u * F[k];
-      dbuf[j][DVX + k] += u * T[k];
-    }
-  };
+  if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
+  Report report(error);
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     int seen[RSLOTS] = {0, 0};
     for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;
-      const tagint tj = atom->bond_atom[i][m];
-      if (!force->newton_bond && tag[i] > tj) continue;
-      int j = atom->map(tj);
-      if (j < 0)
-        error->one(FLERR, "Fix wall/mesh: bead {} of the rod {}-{} is missing on this rank: "
-                          "increase comm_modify cutoff beyond the longest rod",
-                   (long) tj, (long) tag[i], (long) tj);
-      j = domain->closest_image(i, j);
-      if (!(atom->mask[j] & groupbit)) continue;
-      int slot = rod_slot(i, (double) tj, 0);
-      if (slot >= 0) seen[slot] = 1;
-      const double R = std::min(radius[i], radius[j]);
-      const double mi = rmass[i], mj = rmass[j];
-      const double Ii = 0.4 * mi * radius[i] * radius[i], Ij = 0.4 * mj * radius[j] * radius[j];
-      double ubest, cbest[3];
-      int kbest;
-      const double dbest = walls.rod_nearest_edge(x[i], x[j], R, ubest, cbest, kbest);
-      const int wall = kbest >= 0 ? walls.triangles()[kbest].wall : -1;
-      double *rs = slot >= 0 ? &rodstate[i][slot * NRS] : nullptr;
-      if (setup && rs && rs[RVIMP] > 0.0 && kbest >= 0) {
-        const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, ubest);
-        rod_contact_start(i, (double) tj, ms, R, rs[RVIMP], wall,
-                          " (a contact carried into this run)");
-      }
-      if (setup && rs && rs[RVIMP] > 0.0 && rs[RSTEP] == step && rs[RXI] == x[i][0] &&
-          rs[RYI] == x[i][1] && rs[RZI] == x[i][2] && rs[RXJ] == x[j][0] &&
-          rs[RYJ] == x[j][1] && rs[RZJ] == x[j][2]) {
-        share(i, j, rs[RU], &rs[RFX], &rs[RTX]);
-        continue;
-      }
-      if (kbest < 0) {    // no overlap: the contact (if any) is over
-        if (rs) rs[RPART] = rs[RVIMP] = 0.0;
-        continue;
-      }
-      const double u = ubest;
-      vf::RodPoint cp;
-      // the axis on the edge: no direction
-      if (!vf::rod_point(x[i], x[j], v[i], v[j], omega[i], omega[j], mi, mj, Ii, Ij, u, cbest,
-                         dbest, R, cp))
-        continue;
-      const double ms = cp.m;
-      const double vn = vf::dot3(cp.v, cp.n);
-      if (!rs || rs[RVIMP] == 0.0) {    // a new contact: its impact speed sets e_n
-        rod_contact_start(i, (double) tj, ms, R, std::max(-vn, 1e-30), wall, "");
-        slot = rod_slot(i, (double) tj, 0);
-        seen[slot] = 1;
-        rs = &rodstate[i][slot * NRS];
-        tally[4 * wall] += 1.0;
-        tally[4 * files.size()] += 1.0;
-      }
-      const double vy = vymode == VY_SPHERE ? vy_sphere
-                                            : vf::yield_velocity_mass(mat.yield, estar, R, ms);
-      double F[3], T[3];
-      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, cp.I, cp.n, cp.delta, cp.v, cp.w,
-                           rs[RVIMP], vy, dt, F, T);
-      share(i, j, u, F, T);
-      rs[RU] = u;
-      for (int k = 0; k < 3; k++) {
-        rs[RFX + k] = F[k];
-        rs[RTX + k] = T[k];
-        rs[RXI + k] = x[i][k];
-        rs[RXJ + k] = x[j][k];
-      }
-      rs[RSTEP] = step;
-      if (!setup) {
-        double J[3];
-        for (int k = 0; k < 3; k++) J[k] = F[k] * dt;
-        tally_impulse(wall, J);
-      }
+      const int j = partner(i, m);
+      if (j >= 0)
+        contacts.rod_force(walls, bead(i), bead(j), rodstate[i], seen, setup, step, update->dt,
+                           pose(), report);
     }
-    for (int k = 0; k < RSLOTS; k++)
-      if (!seen[k]) rodstate[i][k * NRS + RPART] = rodstate[i][k * NRS + RVIMP] = 0.0;
+    vf::rod_slots_end(rodstate[i], seen);
   }
   vf_lammps::reverse_comm(comm, this);
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) {
-      atom->f[i][k] += dbuf[i][DPX + k];
-      atom->torque[i][k] += dbuf[i][DVX + k];
-    }
+  for (int i = 0; i < nlocal; i++) {
+    vf::add3(atom->f[i], &dbuf[i][vf::DPX], atom->f[i]);
+    vf::add3(atom->torque[i], &dbuf[i][vf::DVX], atom->torque[i]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
+void FixWallMesh::sum_tallies()
+{
+  MPI_Allreduce(contacts.tally.data(), contacts.sum.data(), contacts.ntally(), MPI_DOUBLE, MPI_SUM,
+                world);
+}
+
 double FixWallMesh::compute_scalar()
 {
-  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  double s = 0.0;
-  for (size_t w = 0; w < files.size(); w++) s += tally_all[4 * w];
-  return s;
+  sum_tallies();
+  return contacts.scalar();
 }
 
 double FixWallMesh::compute_vector(int n)
 {
-  // the walls' time (s) and travel (linear: |V| t in m; rotate: angle in rad; else 0)
-  const int nt = (int) tally.size();
-  if (n == nt) return wall_time;
-  if (n == nt + 1)
-    return motion.rotating() ? 2.0 * vf::PI * wall_time / motion.period()
-                             : vf::len3(motion.velocity()) * wall_time;    // 0 if fixed
-  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  return tally_all[n];
+  // after the tallies: the walls' time (s) and travel
+  if (n >= contacts.ntally()) return contacts.motion_value(n, wall_time, motion);
+  sum_tallies();
+  return contacts.sum[n];
 }
 
 /* ----------------------------------------------------------------------
-   global restart state: number of walls, number of triangles, then the summed tallies
+   global restart state (vf::WallContacts::restart_values): number of walls, number of
+   triangles, the summed tallies, the walls' time
 ------------------------------------------------------------------------- */
 
 void FixWallMesh::write_restart(FILE *fp)
 {
-  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  // -(number of walls) marks the layout with the rod impacts after the per-wall tallies,
-  // -(number of triangles) - 1 the one with the wall's time after them
-  std::vector<double> list{-(double) files.size(), -(double) walls.triangles().size() - 1.0};
-  list.insert(list.end(), tally_all.begin(), tally_all.end());
-  list.push_back(wall_time);
+  sum_tallies();
+  const std::vector<double> list = contacts.restart_values(walls.triangles().size(), wall_time);
   if (comm->me == 0) {
     const int size = (int) (list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -1153,28 +805,12 @@ void FixWallMesh::write_restart(FILE *fp)
 
 void FixWallMesh::restart(char *buf)
 {
-  double head[NGLOBAL];
-  memcpy(head, buf, sizeof(head));
-  const int rodcount = head[0] < 0.0;    // written with the rod impact count
-  const int nwall = (int) std::fabs(head[0]);
-  const int timed = head[1] < 0.0;    // written with the wall's time
-  const bigint ntri = timed ? (bigint) (-head[1] - 1.0) : (bigint) head[1];
-  if (nwall != (int) files.size())
-    error->all(FLERR, "Fix wall/mesh {}: the restart file holds the tallies of {} walls, the fix "
-                      "has {}: give the same STL files in the same order", id, nwall,
-               files.size());
-  const size_t ntri_now = walls.triangles().size();
-  if (ntri != (bigint) ntri_now && comm->me == 0)
-    error->warning(FLERR, "Fix wall/mesh {}: the walls had {} triangles when the restart file "
-                          "was written, now {}", id, ntri, ntri_now);
-  // the whole sum goes to rank 0: compute_scalar/vector add up the ranks' tallies
-  std::fill(tally.begin(), tally.end(), 0.0);
-  if (comm->me == 0)
-    memcpy(tally.data(), buf + sizeof(head),
-           (rodcount ? tally.size() : tally.size() - 1) * sizeof(double));
-  // the wall continues its motion from where it was (files without it: from its start pose)
-  wall_time = 0.0;
-  if (timed) memcpy(&wall_time, buf + sizeof(head) + tally.size() * sizeof(double), sizeof(double));
+  const vf::WallContacts::RestartHead head = contacts.restart_head(buf);
+  const std::string bad = contacts.restart_walls(head, id);
+  if (!bad.empty()) error->all(FLERR, bad);
+  const std::string moved = contacts.restart_triangles(head, id, walls.triangles().size());
+  if (!moved.empty() && comm->me == 0) error->warning(FLERR, moved);
+  contacts.restart_read(buf, head, comm->me == 0, wall_time);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1382,20 +1018,4 @@ void FixWallMesh::instant_to_world()
       vf::instant_to_world(motion, frame_R, x[i], v[i], omega[i], i < nlocal ? f[i] : nullptr,
                            i < nlocal ? torque[i] : nullptr, fsave[i]);
   motion.rotation(0.0, frame_R);
-}
-
-/* ----------------------------------------------------------------------
-   impulse J on a bead (body frame) given to wall w: the wall gets -J in the world frame
-------------------------------------------------------------------------- */
-
-void FixWallMesh::tally_impulse(int wall, const double J[3], const double (*R)[3])
-{
-  double *tw = &tally[4 * wall];
-  if (motion.rotating()) {
-    double Jw[3];
-    vf::rotate_vector(R ? R : frame_R, J, Jw);
-    for (int k = 0; k < 3; k++) tw[1 + k] -= Jw[k];
-    return;
-  }
-  for (int k = 0; k < 3; k++) tw[1 + k] -= J[k];
 }

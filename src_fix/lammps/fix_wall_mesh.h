@@ -12,6 +12,7 @@
 
 #include "impact.h"
 #include "trimesh.h"
+#include "wall_contact.h"
 #include "wall_motion.h"
 #include "wall_sweep.h"
 
@@ -53,46 +54,37 @@ class FixWallMesh : public Fix {
   double memory_usage() override;
 
  private:
-  enum { VY_SPHERE, VY_MASS };
-  vf::WallContact model;    // of the entry of vf::wall_models() named by keyword model
-  bool hertz() const { return model == vf::WallContact::HERTZ; }
-  int vymode, startcheck;
+  // the model (keyword model: an entry of vf::wall_models()), the material, the walls' files,
+  // the tallies (per wall: impacts, impulse on the wall; rod impacts) and the contact steps
+  vf::WallContacts contacts;
+  bool hertz() const { return contacts.hertz; }
+  int startcheck;
   double scale;         // STL length unit in metres
-  double core;          // hertz: hard-core radius fraction for the no-tunnelling sweep
-  vf::ImpactMaterial mat;
-  double estar, vy_sphere;
-  std::vector<std::string> files;
   vf::WallSweep walls;    // the triangles of all walls, their index and the sweeps
-  std::unique_ptr<vf::HertzDamping> damping;
   double rmax;          // largest bead radius in the group
   int index_built;
   int rods;             // rod-wall (capsule) contact on: 1, off: 0
   int rods_active;      // rods on and the atom style has bonds
-  int warned_core;      // hertz: the hard-core warning was given in this run
-  std::string hertz_error;    // hertz: the first unresolved contact of this step on this rank
 
-  // per wall: impacts, impulse on the wall (x, y, z); local and summed
-  std::vector<double> tally, tally_all;
   int nmax_v;
   double *vimpact;      // hertz: normal speed at the start of the current contact (0 = none)
   // hertz: the contact force and torque of the last force evaluation, the position it was
-  // evaluated at and its step (-1 = none); a run's setup reuses it, so a run continued or
-  // restarted gets the force an uninterrupted run had at that step
-  enum { CFX, CFY, CFZ, CTX, CTY, CTZ, CXX, CXY, CXZ, CSTEP, NCACHE };
+  // evaluated at and its step (-1 = none; vf::BeadContactRow); a run's setup reuses it, so a
+  // run continued or restarted gets the force an uninterrupted run had at that step
+  static constexpr int NCACHE = vf::BEAD_CONTACT_ROW, CSTEP = vf::CSTEP;
   double **fcache;
 
   // rod contact, per owned and ghost bead: the straight last leg of the step (start xleg,
   // fraction of the step legtau), the rod pass's changes (dbuf) and what forward comm carries
-  enum { DPX, DPY, DPZ, DVX, DVY, DVZ, DWX, DWY, DWZ, DTAU, DCOUNT, NDBUF };
+  // (vf::RodChangeRow)
+  static constexpr int NDBUF = vf::ROD_CHANGE_ROW;
   int nmax_rod;
   double **xleg, *legtau, **dbuf;
   double *rodmoved;     // 1 = the bead was changed by a rod impact in this step
 
-  // hertz rod contacts, per handling bead (the owner of the rod, see rod_contacts): RSLOTS rods,
-  // each the partner's ID (0 = none), the impact speed of its contact, and the contact's last
-  // force evaluation (rod coordinate, force, spin torque, both bead positions, step)
-  enum { RPART, RVIMP, RU, RFX, RFY, RFZ, RTX, RTY, RTZ, RXI, RYI, RZI, RXJ, RYJ, RZJ, RSTEP, NRS };
-  static constexpr int RSLOTS = 2;
+  // hertz rod contacts, per handling bead (the owner of the rod, see rod_contacts): RSLOTS rows
+  // of vf::RodContactRow
+  static constexpr int NRS = vf::ROD_CONTACT_ROW, RSLOTS = vf::ROD_SLOTS;
   double **rodstate;
 
   // search cache (rank-local, rebuilt after sorting, exchange and at each run's setup; it only
@@ -108,26 +100,25 @@ class FixWallMesh : public Fix {
   int **clist;
   double **cdist, **cref, **rodclear;
   double *travel;    // per bead: path length swept so far (rods: how far a rod can have moved)
-  std::vector<std::array<int, 5>> rodlist;    // rod_contacts: handled rods (i, j, m, colour, near)
+  std::vector<vf::HandledRod> rodlist;    // rod_contacts: the rods this rank handles
   vf::BeadCache bead_cache(int i) { return {&ccount[i], clist[i], cdist[i], cref[i]}; }
   bool rod_far(int i, int m, int j, double R);
   void clear_caches(int i);
 
   void grow_rod_buffers();
+  int partner(int i, int m);
   void rod_forces(int setup);
-  int rod_slot(int i, double tj, int create);
-  void rod_contact_start(int i, double tj, double ms, double R, double vin, int wall,
-                         const char *where);
   void sweep_bead(int i, double p0[3], double tau);
   void rod_contacts();
   int rod_one(int i, int j, int m);
   void check_rods_start();
   void build_index();
   void check_start();
-  double yield_velocity(int i) const;
   void contact_forces(int setup);
-  void hertz_contact_start(int i, double vin, int wall, const char *where);
   void stop_on_hertz_error();
+  void sum_tallies();    // contacts.sum: the ranks' tallies
+  // the contact code's view of bead i (vf::BeadArrays)
+  vf::ContactBead bead(int i);
 
   // moving walls (keyword move): the mesh and the search caches stay in the wall's body frame
   // (its pose at time 0); the beads are taken into it for each sweep and force evaluation
@@ -143,8 +134,9 @@ class FixWallMesh : public Fix {
   void instant_to_body(double t);
   void instant_to_world();
   double step_t0;        // the wall's time at the start of this step
-  // the wall gets -J (R: the pose of J's frame, default frame_R)
-  void tally_impulse(int wall, const double J[3], const double (*R)[3] = nullptr);
+  // the pose of this pass for the impulses' tallies (frame_R; nullptr: not turning)
+  using Pose = const double (*)[3];
+  Pose pose() const { return motion.rotating() ? frame_R : nullptr; }
 };
 
 }    // namespace LAMMPS_NS

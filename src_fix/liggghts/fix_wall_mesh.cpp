@@ -36,8 +36,15 @@ using vf_liggghts::num;
 
 namespace {
 enum { CALLBACK_GROW = 0, CALLBACK_RESTART = 1 };    // Atom::add_callback of LAMMPS 2013
-constexpr int NGLOBAL = 2;    // restart_global header: number of walls, number of triangles
 constexpr int NFWD = 15;            // rods: x, leg start, v, omega, leg fraction, changed, travel
+
+// the contact code's messages by LIGGGHTS's error calls
+struct Report : vf::WallReport {
+  LAMMPS *lmp;
+  explicit Report(LAMMPS *l) : lmp(l) {}
+  void warning(const std::string &msg) { lmp->error->warning(FLERR, vf_liggghts::lasting(msg)); }
+  void one(const std::string &msg) { vf_liggghts::one(lmp, FLERR, msg); }
+};
 
 bool is_stl(const std::string &s)
 {
@@ -51,9 +58,8 @@ bool is_stl(const std::string &s)
 /* ---------------------------------------------------------------------- */
 
 FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), model(vf::WallContact::IMPULSE), vymode(VY_SPHERE), startcheck(1),
-    usecache(1), rods(1), rods_active(0), scale(1.0), core(0.5), estar(0.0), vy_sphere(0.0),
-    rmax(0.0), index_built(0), warned_core(0), keep_rows(0), nmax(0), vimpact(NULL),
+    Fix(lmp, narg, arg), startcheck(1), usecache(1), rods(1), rods_active(0), scale(1.0),
+    rmax(0.0), index_built(0), keep_rows(0), nmax(0), vimpact(NULL),
     fcache(NULL), ccount(NULL), clist(NULL), cdist(NULL), cref(NULL), travel(NULL), fsave(NULL),
     nmax_rod(0), xleg(NULL), legtau(NULL), dbuf(NULL), rodmoved(NULL), rodstate(NULL),
     rodclear(NULL), wall_time(0.0), step_t0(0.0)
@@ -61,6 +67,9 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   auto fail = [&](const std::string &m) { vf_liggghts::all(lmp, FLERR, m); };
   if (narg < 4) fail("Illegal fix wall/mesh command: missing argument(s)");
   int iarg = 3;
+  std::vector<std::string> &files = contacts.files;
+  vf::ImpactMaterial &mat = contacts.mat;
+  double &core = contacts.core;
   while (iarg < narg && is_stl(arg[iarg])) files.emplace_back(arg[iarg++]);
   if (files.empty())
     fail(std::string("Fix wall/mesh needs at least one STL file (*.stl), got ") + arg[3]);
@@ -104,7 +113,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       const vf::WallModel *m = vf::wall_models().find(arg[iarg + 1]);
       if (!m) fail("Fix wall/mesh: " + vf::wall_models().unknown(arg[iarg + 1]));
-      model = m->contact;
+      contacts.hertz = m->contact == vf::WallContact::HERTZ;
       iarg += 2;
     } else if (key == "wall") {
       need(2);
@@ -127,8 +136,8 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "vy") {
       need(1);
       const std::string m = arg[iarg + 1];
-      if (m == "sphere") vymode = VY_SPHERE;
-      else if (m == "mass") vymode = VY_MASS;
+      if (m == "sphere") contacts.vy_mass = false;
+      else if (m == "mass") contacts.vy_mass = true;
       else fail("Fix wall/mesh vy must be sphere or mass, got " + m);
       iarg += 2;
     } else if (key == "core") {
@@ -203,12 +212,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   walls.friction = mat.friction;
   walls.usecache = usecache != 0;
 
-  estar = vf::equivalent_modulus(mat);
-  vy_sphere = vf::yield_velocity_sphere(mat.yield, estar, mat.rho);
-  if (hertz()) damping.reset(new vf::HertzDamping());
-
-  tally.assign(4 * files.size() + 1, 0.0);
-  tally_all.assign(4 * files.size() + 1, 0.0);
+  contacts.init();
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = 4 * (int) files.size() + 3;
@@ -292,12 +296,6 @@ void FixWallMesh::build_index()
                             " bins of " + num(walls.index().bin_size(), 4) + " m\n");
 }
 
-double FixWallMesh::yield_velocity(int i) const
-{
-  if (vymode == VY_SPHERE) return vy_sphere;
-  return vf::yield_velocity_mass(mat.yield, estar, atom->radius[i], atom->rmass[i]);
-}
-
 /* ----------------------------------------------------------------------
    refuse beads that overlap a wall or sit behind it, rods that start across an edge; the
    bead (rod) of lowest ID is reported on every rank
@@ -327,14 +325,8 @@ void FixWallMesh::check_start()
   if (bad == badall) std::copy(info, info + 6, mine);
   MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
   const int kind = (int) std::lround(all[5]) % 10, wall = (int) std::lround(all[5]) / 10;
-  const std::string head = "Fix wall/mesh: bead " + num((long long) badall) + " at (" +
-      num(all[0]) + ", " + num(all[1]) + ", " + num(all[2]) + ") starts inside wall " +
-      files[wall] + ": ";
-  if (kind == 1)
-    vf_liggghts::all(lmp, FLERR, head + "it overlaps a triangle (distance " + num(all[3]) +
-                                     " < radius " + num(all[4]) + ")");
-  vf_liggghts::all(lmp, FLERR, head + "it is behind the triangles (their normals point into the "
-                                   "fluid); use 'check no' to allow");
+  vf_liggghts::all(lmp, FLERR, vf::bead_start_error(kind, (long long) badall, all,
+                                                    contacts.files[wall], all[3], all[4]));
 }
 
 void FixWallMesh::check_rods_start()
@@ -351,7 +343,7 @@ void FixWallMesh::check_rods_start()
       if (j < 0) continue;    // reported by the first step
       j = domain->closest_image(i, j);
       if (!(atom->mask[j] & groupbit)) continue;
-      const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
+      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
       double d;
       int t;
       if (walls.rod_starts_across(x[i], x[j], R, d, t) && (double) atom->tag[i] < bad) {
@@ -366,11 +358,9 @@ void FixWallMesh::check_rods_start()
   double mine[4] = {0, 0, 0, 0}, all[4];
   if (bad == badall) std::copy(info, info + 4, mine);
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  vf_liggghts::all(lmp, FLERR, "Fix wall/mesh: the rod from bead " + num((long long) badall) +
-                   " to bead " + num((long long) std::lround(all[0])) + " starts across an edge "
-                   "of wall " + files[(int) std::lround(all[3])] + ": its axis passes " +
-                   num(all[1]) + " m from it, inside the rod's radius " + num(all[2]) +
-                   " m; use 'check no' to allow");
+  vf_liggghts::all(lmp, FLERR, vf::rod_start_error((long long) badall, std::lround(all[0]),
+                                                   contacts.files[(int) std::lround(all[3])],
+                                                   all[1], all[2]));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -385,7 +375,7 @@ void FixWallMesh::setup(int /*vflag*/)
   if (frame) instant_to_body(wall_time);
   if (startcheck) check_start();
   if (startcheck && rods_active) check_rods_start();
-  warned_core = 0;
+  contacts.warned_core = 0;
   if (hertz()) {
     contact_forces(1);
     if (rods_active) rod_forces(1);
@@ -428,43 +418,13 @@ void FixWallMesh::post_integrate()
 
 void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
 {
-  struct Hooks : vf::ImpactHooks {
-    FixWallMesh &fix;
-    int i;
-    Hooks(FixWallMesh &f, int bead) : fix(f), i(bead) {}
-    void touch(int t, double vn)
-    {
-      const int wall = fix.walls.triangles()[t].wall;
-      if (fix.hertz() && fix.vimpact[i] > 0.0) {
-        if (!fix.warned_core) {
-          const std::string msg = "Fix wall/mesh: bead " + num(fix.atom->tag[i]) +
-              " hit the hard core (radius " + num(fix.core) + " R) of wall " + fix.files[wall] +
-              " at " + num(vn, 4) + " m/s while in a Hertz contact (impact speed " +
-              num(fix.vimpact[i], 4) + " m/s): its overlap passed the soft shell (too fast an "
-              "impact, or a corner, where only the nearest wall acts); the rebound is below e_n";
-          fix.error->warning(FLERR, vf_liggghts::lasting(msg));
-        }
-        fix.warned_core = 1;
-        return;
-      }
-      if (fix.hertz())
-        fix.hertz_contact_start(i, std::max(vn, 1e-30), wall, " (its hard core, within one step)");
-      fix.tally[4 * wall] += 1.0;
-    }
-    void impulse(int t, const double J[3], const double (*R)[3])
-    {
-      fix.tally_impulse(fix.walls.triangles()[t].wall, J, R);
-    }
-  } hooks(*this, i);
+  Report report(lmp);
+  const vf::ContactBead cb = bead(i);
+  vf::BeadImpacts hooks(contacts, walls, cb, update->dt, pose(), report);
   vf::SweepBead b = {atom->x[i], atom->v[i], atom->omega[i], atom->radius[i], atom->rmass[i],
-                     &travel[i], yield_velocity(i), motion.rotating() ? fsave[i] : NULL};
-  vf::WallStep turn;
-  if (motion.rotating()) {
-    turn.motion = &motion;
-    turn.t0 = step_t0;
-    for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) turn.R[r][c] = frame_R[r][c];
-  }
+                     &travel[i], contacts.yield_velocity(atom->radius[i], atom->rmass[i]),
+                     motion.rotating() ? fsave[i] : NULL};
+  const vf::WallStep turn = vf::turning_step(motion, step_t0, frame_R);
   vf::BeadCache bc = bead_cache(i);
   tau = walls.sweep(b, bc, p0, tau, update->dt, motion.rotating() ? &turn : NULL, hooks);
   if (rods_active) {
@@ -527,10 +487,11 @@ void FixWallMesh::rod_contacts()
     for (int m = 0; m < atom->num_bond[i]; m++) {
       const int j = partner(i, m);
       if (j < 0) continue;
-      const double R = std::min(atom->radius[i], atom->radius[j]) * (hertz() ? core : 1.0);
+      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
       const int isnear = rod_far(i, m, j, R) ? 0 : 1;
       near |= isnear;
-      rodlist.push_back({{i, j, m, std::min(atom->tag[i], atom->bond_atom[i][m]) % 2, isnear}});
+      const vf::HandledRod rod = {i, j, m, std::min(atom->tag[i], atom->bond_atom[i][m]) % 2, isnear};
+      rodlist.push_back(rod);
     }
   }
   int anynear = near;
@@ -539,7 +500,6 @@ void FixWallMesh::rod_contacts()
 
   int nmoved = 0;
   for (int pass = 0; pass < 4; pass++) {
-    const int colour = pass % 2;
     if (pass == 2) {
       int any = nmoved;
       if (comm->nprocs > 1) MPI_Allreduce(&nmoved, &any, 1, MPI_INT, MPI_MAX, world);
@@ -548,32 +508,15 @@ void FixWallMesh::rod_contacts()
     if (pass > 0) comm->forward_comm_fix(this);
     const int nall = nlocal + atom->nghost;
     if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
-    for (const auto &rod : rodlist) {
-      if (rod[3] != colour) continue;
-      const int i = rod[0], j = rod[1];
-      const bool moved = rodmoved[i] != 0.0 || rodmoved[j] != 0.0;
-      if (pass >= 2 && !moved) continue;
-      if (!moved && !rod[4]) continue;
-      rod_one(i, j, rod[2]);
-    }
+    for (size_t r = 0; r < rodlist.size(); r++)
+      if (vf::rod_in_pass(rodlist[r], pass, rodmoved))
+        rod_one(rodlist[r].i, rodlist[r].j, rodlist[r].m);
     comm->reverse_comm_fix(this);
     for (int i = 0; i < nlocal; i++) {
-      double *db = dbuf[i];
-      if (db[DCOUNT] == 0.0) continue;
-      nmoved++;
+      double p0[3], tau;
+      if (!vf::rod_changes(dbuf[i], xleg[i], atom->v[i], atom->omega[i], p0, tau)) continue;
+      nmoved++;    // a rod touched it: the rest of its leg with the new velocity
       rodmoved[i] = 1.0;
-      for (int k = 0; k < 3; k++) {
-        atom->v[i][k] += db[DVX + k];
-        atom->omega[i][k] += db[DWX + k];
-      }
-      double p0[3];
-      double tau = db[DTAU];
-      if (db[DCOUNT] == 1.0) {
-        for (int k = 0; k < 3; k++) p0[k] = xleg[i][k] + db[DPX + k];
-      } else {
-        vf::copy3(xleg[i], p0);    // two rods of one colour touched this bead: it stays
-        tau = 0.0;
-      }
       sweep_bead(i, p0, tau);
     }
   }
@@ -581,70 +524,12 @@ void FixWallMesh::rod_contacts()
 
 int FixWallMesh::rod_one(int i, int j, int m)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const double Rb = std::min(radius[i], radius[j]);
-  const double R = Rb * (hertz() ? core : 1.0);
+  const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
   if (rod_far(i, m, j, R)) return 0;
-  vf::RodTouch touch;
-  if (!walls.rod_first_touch(xleg[i], x[i], xleg[j], x[j], v[i], v[j], R, touch)) return 0;
-  double da[3], db[3];
-  vf::sub3(x[i], xleg[i], da);
-  vf::sub3(x[j], xleg[j], db);
-  const double u = touch.u, s = touch.s;
-  const int wall = walls.triangles()[touch.tri].wall;
-  const double mi = rmass[i], mj = rmass[j];
-  const double Ii = 0.4 * mi * radius[i] * radius[i], Ij = 0.4 * mj * radius[j] * radius[j];
-  double vi[3], vj[3], wi[3], wj[3];
-  vf::copy3(v[i], vi); vf::copy3(v[j], vj);
-  vf::copy3(omega[i], wi); vf::copy3(omega[j], wj);
-  double vc[3];
-  for (int k = 0; k < 3; k++) vc[k] = (1.0 - u) * vi[k] + u * vj[k];
-  const double vn = -vf::dot3(vc, touch.n);
-  const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, u);
-  const double vy = vymode == VY_SPHERE ? vy_sphere
-                                        : vf::yield_velocity_mass(mat.yield, estar, Rb, ms);
-  int counted = 1;
-  if (hertz()) {
-    const int slot = rod_slot(i, (double) atom->tag[j], 1);
-    double *rs = &rodstate[i][slot * NRS];
-    if (rs[RVIMP] > 0.0) {
-      counted = 0;
-      if (!warned_core)
-        error->warning(FLERR, vf_liggghts::lasting(
-            "Fix wall/mesh: the rod " + num(atom->tag[i]) + "-" + num(atom->tag[j]) +
-            " hit the hard core (radius " + num(core) + " R) of wall " + files[wall] + " at " +
-            num(vn, 4) + " m/s while in a Hertz contact (impact speed " + num(rs[RVIMP], 4) +
-            " m/s): the rebound is below e_n"));
-      warned_core = 1;
-    } else {
-      rod_contact_start(i, (double) atom->tag[j], ms, Rb, std::max(vn, 1e-30), wall,
-                        " (its hard core, within one step)");
-    }
-  }
-  const double en = vf::restitution(vn, vy);
-  const vf::ImpactResult res =
-      vf::rod_impact(mi, mj, Ii, Ij, u, Rb, touch.n, vi, vj, wi, wj, en, mat.friction);
-  const int bead[2] = {i, j};
-  const double *dpos[2] = {da, db};
-  const double *vnew[2] = {vi, vj}, *wnew[2] = {wi, wj};
-  for (int e = 0; e < 2; e++) {
-    const int b = bead[e];
-    double *d = dbuf[b];
-    for (int k = 0; k < 3; k++) {
-      d[DPX + k] += s * dpos[e][k];
-      d[DVX + k] += vnew[e][k] - v[b][k];
-      d[DWX + k] += wnew[e][k] - omega[b][k];
-    }
-    d[DTAU] += (1.0 - s) * legtau[b];
-    d[DCOUNT] += 1.0;
-  }
-  if (counted) {
-    tally[4 * wall] += 1.0;
-    tally[4 * files.size()] += 1.0;
-  }
-  tally_impulse(wall, res.J);
-  return 1;
+  Report report(lmp);
+  const bool touched =
+      contacts.rod_touch(walls, bead(i), bead(j), rodstate[i], update->dt, pose(), report);
+  return touched ? 1 : 0;
 }
 
 int FixWallMesh::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
@@ -714,7 +599,7 @@ void FixWallMesh::post_force(int /*vflag*/)
 void FixWallMesh::stop_on_hertz_error()
 {
   std::string msg;
-  msg.swap(hertz_error);
+  msg.swap(contacts.hertz_error);
   if (comm->nprocs == 1) {
     if (!msg.empty()) vf_liggghts::all(lmp, FLERR, msg);
     return;
@@ -731,256 +616,77 @@ void FixWallMesh::stop_on_hertz_error()
 }
 
 /* ----------------------------------------------------------------------
-   hertz: the spring-dashpot on the nearest feature (vf::hertz_wall_force); at setup a bead
-   that has not moved since the last evaluation gets that force again (as on LAMMPS)
+   hertz: the spring-dashpot on the nearest feature (vf::WallContacts::bead_force); at setup a
+   bead that has not moved since the last evaluation gets that force again (as on LAMMPS)
 ------------------------------------------------------------------------- */
 
 void FixWallMesh::contact_forces(int setup)
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega,
-         **torque = atom->torque;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const double dt = update->dt;
-  const double step = (double) update->ntimestep;
+  Report report(lmp);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    double *fc = fcache[i];
-    if (setup && vimpact[i] > 0.0) {
-      int k, feat;
-      double c[3];
-      if (walls.nearest(x[i], radius[i], k, c, feat) >= 0.0)
-        hertz_contact_start(i, vimpact[i], walls.triangles()[k].wall,
-                            " (a contact carried into this run)");
-    }
-    if (setup && vimpact[i] > 0.0 && fc[CSTEP] == step && fc[CXX] == x[i][0] &&
-        fc[CXY] == x[i][1] && fc[CXZ] == x[i][2]) {
-      for (int c = 0; c < 3; c++) {
-        f[i][c] += fc[CFX + c];
-        torque[i][c] += fc[CTX + c];
-      }
-      continue;
-    }
-    const double R = radius[i], m = rmass[i], I = 0.4 * m * R * R;
-    int k;
-    double n[3], delta;
-    if (!walls.bead_contact(x[i], R, n, delta, k)) {
-      vimpact[i] = 0.0;
-      fc[CSTEP] = -1.0;
-      continue;
-    }
-    const int wall = walls.triangles()[k].wall;
-    if (vimpact[i] == 0.0) {
-      hertz_contact_start(i, std::max(-vf::dot3(v[i], n), 1e-30), wall, "");
-      tally[4 * wall] += 1.0;
-    }
-    double F[3], tq[3];
-    vf::hertz_wall_force(*damping, estar, mat.friction, R, m, I, n, delta, v[i], omega[i],
-                         vimpact[i], yield_velocity(i), dt, F, tq);
-    vf::add3(f[i], F, f[i]);
-    vf::add3(torque[i], tq, torque[i]);
-    for (int c = 0; c < 3; c++) {
-      fc[CFX + c] = F[c];
-      fc[CTX + c] = tq[c];
-      fc[CXX + c] = x[i][c];
-    }
-    fc[CSTEP] = step;
-    if (setup) continue;
-    double J[3];
-    for (int c = 0; c < 3; c++) J[c] = F[c] * dt;
-    tally_impulse(wall, J);
+    contacts.bead_force(walls, bead(i), setup, (double) update->ntimestep, update->dt, pose(),
+                        report);
   }
 }
 
-void FixWallMesh::hertz_contact_start(int i, double vin, int wall, const char *where)
+vf::ContactBead FixWallMesh::bead(int i)
 {
-  vimpact[i] = vin;
-  const double R = atom->radius[i], dt = update->dt;
-  const vf::HertzStart h =
-      vf::hertz_start(*damping, estar, atom->rmass[i], R, vin, yield_velocity(i), core, dt);
-  const std::string bead = "Fix wall/mesh: bead " + num(atom->tag[i]);
-  if (h.coarse && hertz_error.empty())
-    hertz_error = bead + " hits wall " + files[wall] + " at " + num(vin, 4) + " m/s" + where +
-        ": its Hertz contact lasts " + num(h.tc, 3) + " s, " + num(h.tc / dt, 3) +
-        " time steps of " + num(dt, 3) + " s; model hertz needs " + num(vf::HERTZ_STEPS) +
-        " steps per contact: use timestep " + num(h.need, 3) + " s or smaller (or model impulse)";
-  if (h.below_emin)
-    vf_liggghts::one(lmp, FLERR, bead + " at " + num(vin, 4) + " m/s against wall " + files[wall] +
-                     ": e_n = " + num(h.en, 4) + " is below the smallest restitution model hertz "
-                     "represents (" + num(damping->emin(), 4) + "): use model impulse");
-  if (h.beyond_core && !warned_core) {
-    warned_core = 1;
-    char fit[32];
-    snprintf(fit, sizeof(fit), "%.2f", h.fit);
-    const std::string cure =
-        h.fit > 0.0 ? "core " + std::string(fit) + " or smaller, or model impulse" : "model impulse";
-    error->warning(FLERR, vf_liggghts::lasting(
-        bead + " at " + num(vin, 4) + " m/s against wall " + files[wall] + ": its Hertz overlap "
-        "would reach " + num(h.top, 3) + " m, beyond the soft shell (1 - core) R = " +
-        num((1.0 - core) * R, 3) + " m; the hard core takes over and the rebound is below e_n = " +
-        num(h.en, 4) + ": use " + cure));
-  }
+  const vf::BeadArrays arrays = {atom->x, atom->v, atom->omega, atom->f, atom->torque,
+                                 atom->radius, atom->rmass, vimpact, fcache, xleg, legtau, dbuf};
+  return arrays.bead(i, atom->tag[i]);
 }
 
-int FixWallMesh::rod_slot(int i, double tj, int create)
-{
-  for (int k = 0; k < RSLOTS; k++)
-    if (rodstate[i][k * NRS + RPART] == tj) return k;
-  if (!create) return -1;
-  for (int k = 0; k < RSLOTS; k++)
-    if (rodstate[i][k * NRS + RPART] == 0.0) {
-      double *rs = &rodstate[i][k * NRS];
-      for (int c = 0; c < NRS; c++) rs[c] = 0.0;
-      rs[RPART] = tj;
-      rs[RSTEP] = -1.0;
-      return k;
-    }
-  vf_liggghts::one(lmp, FLERR, "Fix wall/mesh: bead " + num(atom->tag[i]) + " handles more than " +
-                   num(RSLOTS) + " rods in Hertz contact at once: a fiber is an unbranched chain");
-}
-
-void FixWallMesh::rod_contact_start(int i, double tj, double ms, double R, double vin, int wall,
-                                    const char *where)
-{
-  const int slot = rod_slot(i, tj, 1);
-  rodstate[i][slot * NRS + RVIMP] = vin;
-  const double dt = update->dt;
-  const double vy = vymode == VY_SPHERE ? vy_sphere
-                                        : vf::yield_velocity_mass(mat.yield, estar, R, ms);
-  const vf::HertzStart h = vf::hertz_start(*damping, estar, ms, R, vin, vy, core, dt);
-  const std::string rod = "Fix wall/mesh: the rod " + num(atom->tag[i]) + "-" + num((long long) tj);
-  if (h.coarse && hertz_error.empty())
-    hertz_error = rod + " hits wall " + files[wall] + " at " + num(vin, 4) + " m/s" + where +
-        ": its Hertz contact lasts " + num(h.tc, 3) + " s, " + num(h.tc / dt, 3) +
-        " time steps of " + num(dt, 3) + " s; model hertz needs " + num(vf::HERTZ_STEPS) +
-        " steps per contact: use timestep " + num(h.need, 3) + " s or smaller (or model impulse)";
-  if (h.below_emin)
-    vf_liggghts::one(lmp, FLERR, rod + " at " + num(vin, 4) + " m/s against wall " + files[wall] +
-                     ": e_n = " + num(h.en, 4) + " is below the smallest restitution model hertz "
-                     "represents (" + num(damping->emin(), 4) + "): use model impulse");
-}
-
+// hertz rod-edge contacts (vf::WallContacts::rod_force), the ghosts' shares by reverse comm
 void FixWallMesh::rod_forces(int setup)
 {
   grow_rod_buffers();
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int nlocal = atom->nlocal;
-  const double dt = update->dt;
-  const double step = (double) update->ntimestep;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nlocal; i++) {
     legtau[i] = rodmoved[i] = 0.0;
-    vf::copy3(x[i], xleg[i]);
+    vf::copy3(atom->x[i], xleg[i]);
   }
   comm->forward_comm_fix(this);
-  const int nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NDBUF; k++) dbuf[i][k] = 0.0;
-  auto share = [&](int i, int j, double u, const double F[3], const double T[3]) {
-    for (int k = 0; k < 3; k++) {
-      dbuf[i][DPX + k] += (1.0 - u) * F[k];
-      dbuf[i][DVX + k] += (1.0 - u) * T[k];
-      dbuf[j][DPX + k] += u * F[k];
-      dbuf[j][DVX + k] += u * T[k];
-    }
-  };
+  if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
+  Report report(lmp);
+  const double step = (double) update->ntimestep;
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    int seen[RSLOTS] = {0, 0};
+    int seen[vf::ROD_SLOTS] = {0, 0};
     for (int m = 0; m < atom->num_bond[i]; m++) {
       const int j = partner(i, m);
       if (j < 0) continue;
-      const int tj = atom->bond_atom[i][m];
-      int slot = rod_slot(i, (double) tj, 0);
-      if (slot >= 0) seen[slot] = 1;
-      const double R = std::min(radius[i], radius[j]);
-      const double mi = rmass[i], mj = rmass[j];
-      const double Ii = 0.4 * mi * radius[i] * radius[i], Ij = 0.4 * mj * radius[j] * radius[j];
-      double ubest, cbest[3];
-      int kbest;
-      const double dbest = walls.rod_nearest_edge(x[i], x[j], R, ubest, cbest, kbest);
-      const int wall = kbest >= 0 ? walls.triangles()[kbest].wall : -1;
-      double *rs = slot >= 0 ? &rodstate[i][slot * NRS] : NULL;
-      if (setup && rs && rs[RVIMP] > 0.0 && kbest >= 0) {
-        const double ms = 1.0 / vf::rod_inverse_mass(mi, mj, ubest);
-        rod_contact_start(i, (double) tj, ms, R, rs[RVIMP], wall,
-                          " (a contact carried into this run)");
-      }
-      if (setup && rs && rs[RVIMP] > 0.0 && rs[RSTEP] == step && rs[RXI] == x[i][0] &&
-          rs[RYI] == x[i][1] && rs[RZI] == x[i][2] && rs[RXJ] == x[j][0] &&
-          rs[RYJ] == x[j][1] && rs[RZJ] == x[j][2]) {
-        share(i, j, rs[RU], &rs[RFX], &rs[RTX]);
-        continue;
-      }
-      if (kbest < 0) {
-        if (rs) rs[RPART] = rs[RVIMP] = 0.0;
-        continue;
-      }
-      const double u = ubest;
-      vf::RodPoint cp;
-      // the axis on the edge: no direction
-      if (!vf::rod_point(x[i], x[j], v[i], v[j], omega[i], omega[j], mi, mj, Ii, Ij, u, cbest,
-                         dbest, R, cp))
-        continue;
-      const double ms = cp.m;
-      const double vn = vf::dot3(cp.v, cp.n);
-      if (!rs || rs[RVIMP] == 0.0) {
-        rod_contact_start(i, (double) tj, ms, R, std::max(-vn, 1e-30), wall, "");
-        slot = rod_slot(i, (double) tj, 0);
-        seen[slot] = 1;
-        rs = &rodstate[i][slot * NRS];
-        tally[4 * wall] += 1.0;
-        tally[4 * files.size()] += 1.0;
-      }
-      const double vy = vymode == VY_SPHERE ? vy_sphere
-                                            : vf::yield_velocity_mass(mat.yield, estar, R, ms);
-      double F[3], T[3];
-      vf::hertz_wall_force(*damping, estar, mat.friction, R, ms, cp.I, cp.n, cp.delta, cp.v, cp.w,
-                           rs[RVIMP], vy, dt, F, T);
-      share(i, j, u, F, T);
-      rs[RU] = u;
-      for (int k = 0; k < 3; k++) {
-        rs[RFX + k] = F[k];
-        rs[RTX + k] = T[k];
-        rs[RXI + k] = x[i][k];
-        rs[RXJ + k] = x[j][k];
-      }
-      rs[RSTEP] = step;
-      if (!setup) {
-        double J[3];
-        for (int k = 0; k < 3; k++) J[k] = F[k] * dt;
-        tally_impulse(wall, J);
-      }
+      contacts.rod_force(walls, bead(i), bead(j), rodstate[i], seen, setup, step, update->dt,
+                         pose(), report);
     }
-    for (int k = 0; k < RSLOTS; k++)
-      if (!seen[k]) rodstate[i][k * NRS + RPART] = rodstate[i][k * NRS + RVIMP] = 0.0;
+    vf::rod_slots_end(rodstate[i], seen);
   }
   comm->reverse_comm_fix(this);
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) {
-      atom->f[i][k] += dbuf[i][DPX + k];
-      atom->torque[i][k] += dbuf[i][DVX + k];
-    }
+  for (int i = 0; i < nlocal; i++) {
+    vf::add3(atom->f[i], dbuf[i] + vf::DPX, atom->f[i]);
+    vf::add3(atom->torque[i], dbuf[i] + vf::DVX, atom->torque[i]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
+void FixWallMesh::sum_tallies()
+{
+  MPI_Allreduce(contacts.tally.data(), contacts.sum.data(), contacts.ntally(), MPI_DOUBLE, MPI_SUM,
+                world);
+}
+
 double FixWallMesh::compute_scalar()
 {
-  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  double s = 0.0;
-  for (size_t w = 0; w < files.size(); w++) s += tally_all[4 * w];
-  return s;
+  sum_tallies();
+  return contacts.scalar();
 }
 
 double FixWallMesh::compute_vector(int n)
 {
-  const int nt = (int) tally.size();
-  if (n == nt) return wall_time;
-  if (n == nt + 1)
-    return motion.rotating() ? 2.0 * vf::PI * wall_time / motion.period()
-                             : vf::len3(motion.velocity()) * wall_time;
-  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  return tally_all[n];
+  if (n >= contacts.ntally()) return contacts.motion_value(n, wall_time, motion);
+  sum_tallies();
+  return contacts.sum[n];
 }
 
 /* ----------------------------------------------------------------------
@@ -990,40 +696,26 @@ double FixWallMesh::compute_vector(int n)
 
 void FixWallMesh::write_restart(FILE *fp)
 {
-  MPI_Allreduce(tally.data(), tally_all.data(), (int) tally.size(), MPI_DOUBLE, MPI_SUM, world);
-  std::vector<double> list;
-  list.push_back(-(double) files.size());
-  list.push_back(-(double) walls.triangles().size() - 1.0);
-  list.insert(list.end(), tally_all.begin(), tally_all.end());
-  list.push_back(wall_time);
-  if (comm->me == 0) {
-    const int size = (int) (list.size() * sizeof(double));
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list.data(), sizeof(double), list.size(), fp);
-  }
+  sum_tallies();
+  std::vector<double> list = contacts.restart_values(walls.triangles().size(), wall_time);
+  if (comm->me != 0) return;
+  const int size = (int) (list.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(&list[0], sizeof(double), list.size(), fp);
 }
 
 void FixWallMesh::restart(char *buf)
 {
-  double head[NGLOBAL];
-  memcpy(head, buf, sizeof(head));
-  const int nwall = (int) std::fabs(head[0]);
-  const long long ntri = (long long) (-head[1] - 1.0);
-  if (head[0] >= 0.0 || head[1] >= 0.0)
+  const vf::WallContacts::RestartHead h = contacts.restart_head(buf);
+  if (!h.rodcount || !h.timed)
     vf_liggghts::all(lmp, FLERR, std::string("Fix wall/mesh ") + id + ": the restart file holds "
                      "the fix's state in an older layout");
-  if (nwall != (int) files.size())
-    vf_liggghts::all(lmp, FLERR, std::string("Fix wall/mesh ") + id + ": the restart file holds "
-                     "the tallies of " + num(nwall) + " walls, the fix has " +
-                     num((long long) files.size()) + ": give the same STL files in the same order");
-  if (ntri != (long long) walls.triangles().size() && comm->me == 0)
-    error->warning(FLERR, vf_liggghts::lasting(
-        std::string("Fix wall/mesh ") + id + ": the walls had " + num(ntri) + " triangles when "
-        "the restart file was written, now " + num((long long) walls.triangles().size())));
-  // the whole sum goes to rank 0: compute_scalar/vector add up the ranks' tallies
-  std::fill(tally.begin(), tally.end(), 0.0);
-  if (comm->me == 0) memcpy(tally.data(), buf + sizeof(head), tally.size() * sizeof(double));
-  memcpy(&wall_time, buf + sizeof(head) + tally.size() * sizeof(double), sizeof(double));
+  const std::string walls_differ = contacts.restart_walls(h, id);
+  if (!walls_differ.empty()) vf_liggghts::all(lmp, FLERR, walls_differ);
+  const std::string other_mesh = contacts.restart_triangles(h, id, walls.triangles().size());
+  if (comm->me == 0 && !other_mesh.empty())
+    error->warning(FLERR, vf_liggghts::lasting(other_mesh));
+  contacts.restart_read(buf, h, comm->me == 0, wall_time);
 }
 
 int FixWallMesh::pack_restart(int i, double *buf)
@@ -1199,16 +891,4 @@ void FixWallMesh::instant_to_world()
                            i < nlocal ? atom->f[i] : NULL, i < nlocal ? atom->torque[i] : NULL,
                            fsave[i]);
   motion.rotation(0.0, frame_R);
-}
-
-void FixWallMesh::tally_impulse(int wall, const double J[3], const double (*R)[3])
-{
-  double *tw = &tally[4 * wall];
-  if (motion.rotating()) {
-    double Jw[3];
-    vf::rotate_vector(R ? R : frame_R, J, Jw);
-    for (int k = 0; k < 3; k++) tw[1 + k] -= Jw[k];
-    return;
-  }
-  for (int k = 0; k < 3; k++) tw[1 + k] -= J[k];
 }

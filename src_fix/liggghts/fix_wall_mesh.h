@@ -15,6 +15,7 @@
 
 #include "impact.h"
 #include "trimesh.h"
+#include "wall_contact.h"
 #include "wall_motion.h"
 #include "wall_sweep.h"
 
@@ -56,23 +57,17 @@ class FixWallMesh : public Fix {
   double memory_usage();
 
  private:
-  enum { VY_SPHERE, VY_MASS };
-  vf::WallContact model;
-  bool hertz() const { return model == vf::WallContact::HERTZ; }
-  int vymode, startcheck, usecache, rods, rods_active;
-  double scale, core;
-  vf::ImpactMaterial mat;
-  double estar, vy_sphere, rmax;
-  std::vector<std::string> files;
+  // model, material, walls' files, tallies and the contact steps (as on LAMMPS)
+  vf::WallContacts contacts;
+  bool hertz() const { return contacts.hertz; }
+  int startcheck, usecache, rods, rods_active;
+  double scale, rmax;
   vf::WallSweep walls;
-  std::unique_ptr<vf::HertzDamping> damping;
-  int index_built, warned_core, keep_rows;
-  std::string hertz_error;
-  std::vector<double> tally, tally_all;    // per wall: impacts, impulse (x y z); rod impacts
+  int index_built, keep_rows;
 
-  // per atom: hertz contact (impact speed; last force, torque, position, step), the search
-  // cache (vf::BeadCache), path travelled, the moving-wall frame row (vf::FrameRow)
-  enum { CFX, CFY, CFZ, CTX, CTY, CTZ, CXX, CXY, CXZ, CSTEP, NCACHE };
+  // per atom: hertz contact (impact speed; vf::BeadContactRow), the search cache
+  // (vf::BeadCache), path travelled, the moving-wall frame row (vf::FrameRow)
+  static constexpr int NCACHE = vf::BEAD_CONTACT_ROW, CSTEP = vf::CSTEP;
   static constexpr int KMAX = vf::BeadCache::KMAX;
   int nmax;
   double *vimpact, **fcache;
@@ -83,22 +78,19 @@ class FixWallMesh : public Fix {
 
   // rods, per owned and ghost bead: the last straight leg (xleg, legtau), the rod pass's
   // changes (dbuf), changed by a rod impact (rodmoved); hertz rod states and rod clearances
-  // per handling bead
-  enum { DPX, DPY, DPZ, DVX, DVY, DVZ, DWX, DWY, DWZ, DTAU, DCOUNT, NDBUF };
-  enum { RPART, RVIMP, RU, RFX, RFY, RFZ, RTX, RTY, RTZ, RXI, RYI, RZI, RXJ, RYJ, RZJ, RSTEP, NRS };
-  static constexpr int RSLOTS = 2, RCSLOTS = 2, NRC = vf::WallSweep::ROD_CLEAR;
+  // per handling bead (vf::RodChangeRow, vf::RodContactRow)
+  static constexpr int NDBUF = vf::ROD_CHANGE_ROW, NRS = vf::ROD_CONTACT_ROW;
+  static constexpr int RSLOTS = vf::ROD_SLOTS, RCSLOTS = 2, NRC = vf::WallSweep::ROD_CLEAR;
   int nmax_rod;
   double **xleg, *legtau, **dbuf, *rodmoved, **rodstate, **rodclear;
-  std::vector<std::array<int, 5>> rodlist;
+  std::vector<vf::HandledRod> rodlist;
   void grow_rod_buffers();
   int partner(int i, int m);
   bool rod_far(int i, int m, int j, double R);
   void rod_contacts();
   int rod_one(int i, int j, int m);
   void rod_forces(int setup);
-  int rod_slot(int i, double tj, int create);
-  void rod_contact_start(int i, double tj, double ms, double R, double vin, int wall,
-                         const char *where);
+  vf::ContactBead bead(int i);    // the contact code's view of bead i
 
   // moving walls (keyword move): the beads are taken into the wall's body frame and back
   vf::WallMotion motion;
@@ -108,12 +100,13 @@ class FixWallMesh : public Fix {
   void build_index();
   void check_start();
   void check_rods_start();
-  double yield_velocity(int i) const;
   void sweep_bead(int i, double p0[3], double tau);
   void contact_forces(int setup);
-  void hertz_contact_start(int i, double vin, int wall, const char *where);
   void stop_on_hertz_error();
-  void tally_impulse(int wall, const double J[3], const double (*R)[3] = nullptr);
+  void sum_tallies();    // contacts.sum: the ranks' tallies
+  // the pose of this pass for the impulses' tallies (frame_R; NULL: not turning)
+  typedef const double (*Pose)[3];
+  Pose pose() const { return motion.rotating() ? frame_R : NULL; }
   void step_to_body(double t0, double t1);
   void step_to_world(double t1);
   void instant_to_body(double t);

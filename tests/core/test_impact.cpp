@@ -256,13 +256,15 @@ void test_hertz()
 void test_coulomb()
 {
   const double ut[3] = {3e-3, -4e-3, 0.0}, slip = 5e-3, kt = 1e10, dt = 1e-9;
-  double Ft[3];
+  double Ft[3] = {0, 0, 0};    // the law adds into it
   // f F_n below the cap: 0.3 x 1e-4 N
   coulomb_force(1e-4, 0.3, slip, ut, kt, dt, Ft);
   for (int d = 0; d < 3; d++) CHECK_CLOSE(Ft[d], -0.3 * 1e-4 * ut[d] / slip, 1e-14, 1e-5);
   // capped: one step stops the slip, slip / (k_t dt) = 5e-4 N
+  Ft[0] = Ft[1] = Ft[2] = 0.0;
   coulomb_force(1.0, 0.3, slip, ut, kt, dt, Ft);
   CHECK_REL(len3(Ft), slip / (kt * dt), 1e-14);
+  Ft[0] = Ft[1] = Ft[2] = 0.0;
   coulomb_force(1.0, 0.3, 0.0, ut, kt, dt, Ft);
   CHECK(len3(Ft) == 0.0);
 }

@@ -264,7 +264,7 @@ void test_hertz_at_rest()
 {
   HertzDamping damping;
   const double estar = 1e10, delta = 1e-7, n[3] = {0, 0, 1}, v[3] = {0, 0, 0}, w[3] = {0, 0, 0};
-  double F[3], T[3];
+  double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};    // the law adds into them
   hertz_wall_force(damping, estar, 0.3, RAD, MASS, 0.4 * MASS * RAD * RAD, n, delta, v, w, 5.0,
                    1e9, 1e-9, F, T);
   const double k = hertz_stiffness(estar, RAD);
