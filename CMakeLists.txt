@@ -73,10 +73,14 @@ list(GET _vf_paths 2 LAMMPS_VERSION_STRING)
 list(GET _vf_paths 3 LAMMPS_VERSION_NUMBER)
 message(STATUS "vortexfiber: LAMMPS headers ${LAMMPS_INCLUDE_DIR}, MPI headers ${MPI_INCLUDE_DIR}, version ${LAMMPS_VERSION_STRING}")
 
+# the plain-MPI collectives that the fix adapters of both engines share (header only)
+set(VF_MPI_GLUE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/mpi)
+
 # the LAMMPS plug-in: a MODULE whose LAMMPS and MPI symbols resolve from the host process
 file(GLOB VF_LAMMPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/lammps/*.cpp)
 add_library(vortexfiberplugin MODULE ${VF_LAMMPS_SOURCES})
-target_include_directories(vortexfiberplugin PRIVATE ${LAMMPS_INCLUDE_DIR} ${MPI_INCLUDE_DIR})
+target_include_directories(vortexfiberplugin PRIVATE ${LAMMPS_INCLUDE_DIR} ${MPI_INCLUDE_DIR}
+  ${VF_MPI_GLUE_DIR})
 target_compile_definitions(vortexfiberplugin PRIVATE LAMMPS_SMALLBIG
   VF_LAMMPS_VERSION="${LAMMPS_VERSION_STRING}" VF_LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
 target_link_libraries(vortexfiberplugin PRIVATE vortexfiber_core)
@@ -102,7 +106,8 @@ if(VF_DEBIAN_LAMMPS AND NOT DEFINED SKBUILD_PROJECT_NAME)
     list(REMOVE_ITEM _vf_glue ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/lammps/plugin.cpp)
     add_executable(vortexfiber-lmp ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/main.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/fmt_bridge.cpp ${_vf_glue})
-    target_include_directories(vortexfiber-lmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/lammps)
+    target_include_directories(vortexfiber-lmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/lammps
+      ${VF_MPI_GLUE_DIR})
     target_compile_options(vortexfiber-lmp PRIVATE
       -include ${CMAKE_CURRENT_SOURCE_DIR}/src_launcher/fmt_bridge.h)
     target_compile_definitions(vortexfiber-lmp PRIVATE VF_LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION})
@@ -135,7 +140,7 @@ if(VF_LIGGGHTS AND NOT DEFINED SKBUILD_PROJECT_NAME)
     # Debian's OpenMPI headers before any other MPI (the mpi.h of a Python environment)
     target_include_directories(vortexfiber-liggghts BEFORE PRIVATE ${_vf_ompi_inc})
     target_include_directories(vortexfiber-liggghts PRIVATE
-      ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/liggghts ${LIGGGHTS_INCLUDE_DIR})
+      ${CMAKE_CURRENT_SOURCE_DIR}/src_fix/liggghts ${VF_MPI_GLUE_DIR} ${LIGGGHTS_INCLUDE_DIR})
     target_compile_definitions(vortexfiber-liggghts PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
     target_link_libraries(vortexfiber-liggghts PRIVATE vortexfiber_core ${LIGGGHTS_LIBRARY}
       ${VF_OPENMPI_LIBRARY})

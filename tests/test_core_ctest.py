@@ -17,7 +17,8 @@ import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 CORE_TESTS = ("test_beadrod", "test_fluid_drag", "test_registries", "test_impact", "test_stability", "test_field_dispersion",
-              "test_trimesh", "test_orientation", "test_wall_motion", "test_rest_state", "test_rest_exchange")
+              "test_trimesh", "test_orientation", "test_wall_motion", "test_rest_state", "test_rest_exchange",
+              "test_fiber_topology", "test_beadrod_book")
 
 
 def _tool(name: str) -> str:

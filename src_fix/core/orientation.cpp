@@ -39,4 +39,17 @@ void richardson_turn(double q[4], const double omega[3], double dt)
   for (int k = 0; k < 4; k++) q[k] *= n;
 }
 
+void set_identity(double q[4])
+{
+  q[0] = 1.0;
+  q[1] = q[2] = q[3] = 0.0;
+}
+
+void turn_beads(double **q, double *const *omega, const int *mask, int groupbit, int n,
+                double dt)
+{
+  for (int i = 0; i < n; i++)
+    if (mask[i] & groupbit) richardson_turn(q[i], omega[i], dt);
+}
+
 }    // namespace vf

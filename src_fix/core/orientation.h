@@ -11,6 +11,13 @@ namespace vf {
 // q (unit, w x y z, body -> space) turned by the space-frame angular velocity omega over dt
 void richardson_turn(double q[4], const double omega[3], double dt);
 
+// the identity orientation (1 0 0 0)
+void set_identity(double q[4]);
+
+// the orientations q of the beads 0 .. n-1 of the group (mask & groupbit) turned by their omega
+void turn_beads(double **q, double *const *omega, const int *mask, int groupbit, int n,
+                double dt);
+
 }    // namespace vf
 
 #endif

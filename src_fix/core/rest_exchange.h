@@ -27,7 +27,9 @@ struct FiberItem {
 
 // values of a packed row after the atom ID: prev next lprev lnext dprev dnext d0(3) phi0 e3(3)
 // eta(3), the order of the adapters' per-bead state
-constexpr int REST_NVAL = 16;
+enum RestField { REST_PREV, REST_NEXT, REST_LPREV, REST_LNEXT, REST_DPREV, REST_DNEXT, REST_D0X,
+                 REST_D0Y, REST_D0Z, REST_PHI0, REST_E3X, REST_E3Y, REST_E3Z, REST_ETAX, REST_ETAY,
+                 REST_ETAZ, REST_NVAL };
 constexpr int REST_ROW = 1 + REST_NVAL;    // doubles per row: atom ID, values
 
 void pack_row(const RestRow &r, double *row);    // REST_NVAL values

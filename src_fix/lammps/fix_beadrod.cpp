@@ -22,12 +22,17 @@
 #include "utils.h"
 
 #include "beadrod.h"
+#include "beadrod_book.h"
+#include "beadrod_options.h"
+#include "fiber_loads.h"
 #include "fiber_terms.h"
+#include "fiber_topology.h"
 #include "orientation.h"
 #include "rest_exchange.h"
 #include "rest_state.h"
 #include "stability.h"
 #include "vec3.h"
+#include "vf_mpi.h"
 
 #include <algorithm>
 #include <climits>
@@ -42,9 +47,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// force/torque slots of a bead, by which bead computed the contribution (deterministic sums)
-enum { FROM_PREV, SELF, FROM_NEXT, NSLOT };
-constexpr int NFB = 6;    // fx fy fz tx ty tz
 constexpr int NFWD = 16;    // v(3) omega(3) quat(4) e3(3) eta(3)
 }    // namespace
 
@@ -54,80 +56,17 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(nullptr), carried(nullptr), bead(nullptr), orient(nullptr),
     fbuf(nullptr), frame(nullptr), nmax_buf(0)
 {
-  if (narg < 4) vf_lammps::missing_args(FLERR, "fix beadrod", error);
-
-  youngs = utils::numeric(FLERR, arg[3], false, lmp);
-  if (youngs <= 0.0) error->all(FLERR, "Fix beadrod Young's modulus must be > 0, got {}", arg[3]);
-
-  double nu = 0.0;
-  shear = -1.0;
-  int have_nu = 0;
-  tau = 0.0;
-  scale_user[0] = scale_user[1] = scale_user[2] = 1.0;
-  scale_axial = scale_bending = scale_torsion = 1.0;
-  rest_straight = 0;
-  rest_given = 0;
+  const vf::ArgError e = vf::parse_beadrod(narg - 3, arg + 3, [&](const char *str) {
+    return utils::numeric(FLERR, str, false, lmp);
+  }, opt);
+  if (!e.missing.empty()) vf_lammps::missing_args(FLERR, e.missing, error);
+  if (!e.ok()) error->all(FLERR, e.message);
+  mat = vf::FiberMaterial{opt.youngs, opt.shear, opt.tau, 1.0, 1.0, 1.0};
   restore_mode = -1;
   announced = 0;
-  checked = 0;
-  dtcheck = vf::StepRule::ERROR;
-  strain_max = 0.05;
-  speed_max = 0.0;
   guard = 0;
   axis_wanted = 0;
   links_ready = 0;
-
-  int iarg = 4;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (iarg + 2 > narg) vf_lammps::missing_args(FLERR, "fix beadrod " + key, error);
-    const char *val = arg[iarg + 1];
-    if (key == "nu") {
-      nu = utils::numeric(FLERR, val, false, lmp);
-      if (nu <= -1.0 || nu > 0.5)
-        error->all(FLERR, "Fix beadrod Poisson's ratio nu must be in (-1, 0.5], got {}", val);
-      have_nu = 1;
-    } else if (key == "G") {
-      shear = utils::numeric(FLERR, val, false, lmp);
-      if (shear <= 0.0) error->all(FLERR, "Fix beadrod shear modulus G must be > 0, got {}", val);
-    } else if (key == "rest") {
-      if (strcmp(val, "geometry") == 0) rest_straight = 0;
-      else if (strcmp(val, "straight") == 0) rest_straight = 1;
-      else error->all(FLERR, "Fix beadrod rest must be geometry or straight, got {}", val);
-      rest_given = 1;
-    } else if (key == "damping") {
-      tau = utils::numeric(FLERR, val, false, lmp);
-      if (tau < 0.0) error->all(FLERR, "Fix beadrod damping time must be >= 0, got {}", val);
-    } else if (key == "dtcheck") {
-      if (strcmp(val, "error") == 0) dtcheck = vf::StepRule::ERROR;
-      else if (strcmp(val, "warn") == 0) dtcheck = vf::StepRule::WARN;
-      else if (strcmp(val, "auto") == 0) dtcheck = vf::StepRule::AUTO;
-      else error->all(FLERR, "Fix beadrod dtcheck must be error, warn or auto, got {}", val);
-    } else if (key == "strain/max" || key == "speed/max") {
-      double b = 0.0;
-      if (strcmp(val, "none") != 0) {
-        b = utils::numeric(FLERR, val, false, lmp);
-        if (!(b > 0.0))
-          error->all(FLERR, "Fix beadrod {} must be > 0 or none, got {}", key, val);
-      }
-      if (key == "strain/max") strain_max = b;
-      else speed_max = b;
-    } else if (key == "scale/axial" || key == "scale/bending" || key == "scale/torsion") {
-      const double f = utils::numeric(FLERR, val, false, lmp);
-      if (f <= 0.0 || f > 1.0)
-        error->all(FLERR, "Fix beadrod {} factor must be in (0, 1], got {}", key, val);
-      if (key == "scale/axial") scale_user[0] = f;
-      else if (key == "scale/bending") scale_user[1] = f;
-      else scale_user[2] = f;
-    } else {
-      error->all(FLERR, "Unknown fix beadrod keyword {}", key);
-    }
-    iarg += 2;
-  }
-  if (have_nu && shear > 0.0) error->all(FLERR, "Fix beadrod takes nu or G, not both");
-  if (!have_nu && shear <= 0.0)
-    error->all(FLERR, "Fix beadrod needs the shear modulus: keyword G or nu");
-  if (have_nu) shear = youngs / (2.0 * (1.0 + nu));
 
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "Fix beadrod needs bonds: use atom_style bpm/sphere or hybrid bond sphere");
@@ -155,19 +94,15 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   create_attribute = 1;
   comm_forward = NFWD;
-  comm_reverse = NSLOT * NFB;
+  comm_reverse = vf::LOAD_VALUES;
   maxexchange = NVAL + 4 * own_orient;
   nfibers = 0;
   natoms_known = nbonds_known = 0;
   rodmax = rodmin = 0.0;
-  energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
-  energy_reduced = 0;
-  strain_local = strain_all = 0.0;
-  dt_stable[0] = dt_stable[1] = 0.0;
 
   grow_arrays(atom->nmax);
   if (own_orient)
-    for (int i = 0; i < atom->nlocal; i++) set_orient_identity(i);
+    for (int i = 0; i < atom->nlocal; i++) vf::set_identity(orient[i]);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
 
@@ -211,43 +146,11 @@ double **FixBeadRod::quat() const
   return orient;
 }
 
-void FixBeadRod::set_orient_identity(int i)
-{
-  orient[i][0] = 1.0;
-  orient[i][1] = orient[i][2] = orient[i][3] = 0.0;
-}
-
 // carried orientations: every bead of the group turns with its half-step angular velocity,
 // after the integrator's kick and drift, as fix nve/bpm/sphere turns atom->quat
 void FixBeadRod::post_integrate()
 {
-  double **omega = atom->omega;
-  const int *mask = atom->mask;
-  const double dt = update->dt;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) vf::richardson_turn(orient[i], omega[i], dt);
-}
-
-/* ----------------------------------------------------------------------
-   the concatenation of every rank's values, in rank order, on every rank; offset: where this
-   rank's values start
-------------------------------------------------------------------------- */
-
-template <class T>
-std::vector<T> FixBeadRod::allgather(const std::vector<T> &in, int *offset)
-{
-  MPI_Datatype item;
-  MPI_Type_contiguous((int) sizeof(T), MPI_BYTE, &item);
-  MPI_Type_commit(&item);
-  int n = (int) in.size();
-  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<T> out(displs.back() + counts.back());
-  MPI_Allgatherv(in.data(), n, item, out.data(), counts.data(), displs.data(), item, world);
-  MPI_Type_free(&item);
-  if (offset) *offset = displs[comm->me];
-  return out;
+  vf::turn_beads(orient, atom->omega, atom->mask, groupbit, atom->nlocal, update->dt);
 }
 
 // the peak memory of the rest-state capture: its local buffers and those of one step
@@ -256,82 +159,16 @@ void FixBeadRod::note_bytes(bigint step)
   capture_peak = std::max(capture_peak, capture_base + step);
 }
 
-// the values of the rank with the smallest key (HUGE_VAL: none) on every rank; whether any had one
-bool FixBeadRod::first_over_ranks(double key, long long vals[4])
-{
-  struct {
-    double key;
-    int rank;
-  } in{key, comm->me}, out{};
-  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
-  if (out.key == HUGE_VAL) return false;
-  MPI_Bcast(vals, 4, MPI_LONG_LONG, out.rank, world);
-  return true;
-}
-
 // the first failure of the rest state over the ranks (by RestError, then atom ID): error->all
 void FixBeadRod::stop_on_failure(const vf::RestFailure &f)
 {
-  int code = (int) f.code, first = 0;
-  if (f.code == vf::RestError::NONE) code = INT_MAX;
-  MPI_Allreduce(&code, &first, 1, MPI_INT, MPI_MIN, world);
-  if (first == INT_MAX) return;
-  long long v[4] = {(long long) f.code, f.bead, f.a, f.b};
-  first_over_ranks(code == first ? (double) f.bead : HUGE_VAL, v);
-  const vf::RestFailure g{(vf::RestError) v[0], v[1], v[2], v[3]};
-  error->all(FLERR, "Fix beadrod " + vf::rest_error_text(g, group->names[igroup]));
+  const vf::RestFailure g = vf_mpi::first_failure(world, f);
+  if (g.code != vf::RestError::NONE)
+    error->all(FLERR, "Fix beadrod " + vf::rest_error_text(g, group->names[igroup]));
 }
 
 namespace {
-using vf::FiberItem;    // a bead of a fiber with its bonds (core rest_exchange.h)
-// a bead (partner 0) or a bond end, on its way to the rank of its atom ID: bond partner-tag
-// starts at a bead of molecule `fiber`
-struct MoleculeItem {
-  tagint tag, fiber, partner;
-};
-// a rod (seen from its bead a or b) or a bond between beads a < b, on its way to the rank of a
-struct LinkItem {
-  tagint a, b;
-  int kind;    // vf::ROD_A, vf::ROD_B or vf::BOND
-  int proc;    // the rank that holds it
-};
 constexpr int RENDEZVOUS_ALL2ALL = 1;
-
-void store_row(const vf::RestRow &r, double *row)
-{
-  using F = FixBeadRod;
-  row[F::PREV] = (double) r.prev;
-  row[F::NEXT] = (double) r.next;
-  row[F::LPREV] = r.lprev;
-  row[F::LNEXT] = r.lnext;
-  row[F::DPREV] = r.dprev;
-  row[F::DNEXT] = r.dnext;
-  for (int k = 0; k < 3; k++) {
-    row[F::D0X + k] = r.d0[k];
-    row[F::E3X + k] = r.e3[k];
-    row[F::ETAX + k] = r.eta[k];
-  }
-  row[F::PHI0] = r.phi0;
-}
-
-vf::RestRow load_row(const double *row)
-{
-  using F = FixBeadRod;
-  vf::RestRow r;
-  r.prev = (int64_t) row[F::PREV];
-  r.next = (int64_t) row[F::NEXT];
-  r.lprev = row[F::LPREV];
-  r.lnext = row[F::LNEXT];
-  r.dprev = row[F::DPREV];
-  r.dnext = row[F::DNEXT];
-  for (int k = 0; k < 3; k++) {
-    r.d0[k] = row[F::D0X + k];
-    r.e3[k] = row[F::E3X + k];
-    r.eta[k] = row[F::ETAX + k];
-  }
-  r.phi0 = row[F::PHI0];
-  return r;
-}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -382,69 +219,38 @@ std::string FixBeadRod::molecules_are_fibers(const std::vector<int> &local)
 {
   if (!atom->molecule_flag) return "the atom style has no molecule IDs";
   const tagint *mol = atom->molecule, *tag = atom->tag;
-  long long v[4] = {0, 0, 0, 0};
-  double key = HUGE_VAL;
-  for (int i : local)
-    if (mol[i] <= 0 && tag[i] < key) {
-      key = (double) tag[i];
-      v[0] = tag[i];
-      v[1] = mol[i];
-    }
-  if (first_over_ranks(key, v)) return fmt::format("bead {} has molecule ID {}", v[0], v[1]);
-
   const int np = comm->nprocs;
-  std::vector<MoleculeItem> items;
+  std::vector<vf::MoleculeItem> items;
   std::vector<int> procs;
+  std::vector<int64_t> bonds;
   for (int i : local) {
-    items.push_back({tag[i], mol[i], 0});
-    procs.push_back((int) (tag[i] % np));
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;
-      const tagint j = atom->bond_atom[i][m];
-      items.push_back({j, mol[i], tag[i]});
-      procs.push_back((int) (j % np));
-    }
+    vf::live_bonds(atom->num_bond[i], atom->bond_type[i], atom->bond_atom[i], bonds);
+    vf::molecule_items(tag[i], mol[i], bonds, np, items, procs);
   }
-  rv_conflict[0] = rv_conflict[1] = rv_conflict[2] = rv_conflict[3] = 0;
+  vf::RankFact unnamed = vf::unnamed_bead(items);
+  if (vf_mpi::first_over_ranks(world, unnamed)) return vf::unnamed_text(unnamed.v);
+
+  rv_conflict = vf::RankFact{};
   rv_bytes = 0;
   char *out = nullptr;
   comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
-                   sizeof(MoleculeItem), 0, procs.data(), molecule_check, 0, out, 0, (void *) this);
-  note_bytes(2 * items.capacity() * sizeof(MoleculeItem) + procs.capacity() * sizeof(int) + rv_bytes);
-  key = rv_conflict[0] > 0 ? (double) rv_conflict[0] : HUGE_VAL;
-  std::copy(rv_conflict, rv_conflict + 4, v);
-  if (first_over_ranks(key, v))
-    return fmt::format("the bond between beads {} and {} joins molecules {} and {}", v[0], v[1],
-                       v[2], v[3]);
+                   sizeof(vf::MoleculeItem), 0, procs.data(), molecule_check, 0, out, 0,
+                   (void *) this);
+  note_bytes(2 * items.capacity() * sizeof(vf::MoleculeItem) + procs.capacity() * sizeof(int) +
+             rv_bytes);
+  if (vf_mpi::first_over_ranks(world, rv_conflict)) return vf::conflict_text(rv_conflict.v);
   return "";
 }
 
 // rendezvous: the beads of this rank's atom IDs and the bonds that end there; notes the bond
-// joining two molecules with the lowest first bead
+// joining two molecules with the lowest first bead (core vf::molecule_conflict)
 int FixBeadRod::molecule_check(int n, char *inbuf, int &flag, int *& /*proclist*/,
                                char *& /*outbuf*/, void *ptr)
 {
   auto *fix = (FixBeadRod *) ptr;
-  const auto *in = (const MoleculeItem *) inbuf;
-  std::vector<std::pair<tagint, tagint>> molecule;    // (atom ID, molecule ID) of the beads here
-  for (int k = 0; k < n; k++)
-    if (in[k].partner == 0) molecule.emplace_back(in[k].tag, in[k].fiber);
-  std::sort(molecule.begin(), molecule.end());
-  for (int k = 0; k < n; k++) {
-    if (in[k].partner == 0) continue;
-    auto it = std::lower_bound(molecule.begin(), molecule.end(),
-                               std::pair<tagint, tagint>{in[k].tag, 0});
-    if (it == molecule.end() || it->first != in[k].tag || it->second == in[k].fiber) continue;
-    const tagint a = std::min(in[k].tag, in[k].partner), b = std::max(in[k].tag, in[k].partner);
-    if (fix->rv_conflict[0] == 0 || a < fix->rv_conflict[0]) {
-      const bool fwd = a == in[k].partner;    // molecule of a first
-      fix->rv_conflict[0] = a;
-      fix->rv_conflict[1] = b;
-      fix->rv_conflict[2] = fwd ? in[k].fiber : it->second;
-      fix->rv_conflict[3] = fwd ? it->second : in[k].fiber;
-    }
-  }
-  fix->rv_bytes = (bigint) n * sizeof(MoleculeItem) + molecule.capacity() * sizeof(molecule[0]);
+  size_t bytes = 0;
+  fix->rv_conflict = vf::molecule_conflict((const vf::MoleculeItem *) inbuf, n, bytes);
+  fix->rv_bytes = (bigint) n * sizeof(vf::MoleculeItem) + (bigint) bytes;
   flag = 0;    // nothing goes back
   return 0;
 }
@@ -460,80 +266,56 @@ std::string FixBeadRod::capture_by_fiber(const std::vector<int> &local)
 {
   const tagint *mol = atom->molecule, *tag = atom->tag;
   const int np = comm->nprocs;
-  std::vector<FiberItem> pending;    // bonds beyond the first two of a bead
+  std::vector<vf::FiberItem> items;
+  std::vector<int64_t> bonds;
+  for (int i : local) {
+    double x[3];
+    domain->unmap(atom->x[i], atom->image[i], x);
+    vf::live_bonds(atom->num_bond[i], atom->bond_type[i], atom->bond_atom[i], bonds);
+    vf::fiber_items(vf::rest_bead(tag[i], x, quat()[i], atom->radius[i]), mol[i], comm->me, bonds,
+                    items);
+  }
   std::vector<int> count(np, 0);
-  auto item_of = [&](int i) {
-    FiberItem it{};
-    it.fiber = mol[i];
-    it.tag = tag[i];
-    it.proc = comm->me;
-    domain->unmap(atom->x[i], atom->image[i], it.x);
-    for (int k = 0; k < 4; k++) it.quat[k] = quat()[i][k];
-    it.radius = atom->radius[i];
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
-      if (it.nbond == 2) {
-        pending.push_back(it);
-        it.proc = -1;
-        it.nbond = 0;
-      }
-      it.partner[it.nbond++] = atom->bond_atom[i][m];
-    }
-    return it;
-  };
-  std::vector<FiberItem> items;
-  for (int i : local) items.push_back(item_of(i));
-  items.insert(items.end(), pending.begin(), pending.end());
-  std::vector<FiberItem>().swap(pending);
   for (const auto &it : items) count[it.fiber % np]++;
   {    // grouped by destination rank
     std::vector<int> offset(np, 0);
     for (int p = 1; p < np; p++) offset[p] = offset[p - 1] + count[p - 1];
-    std::vector<FiberItem> grouped(items.size());
+    std::vector<vf::FiberItem> grouped(items.size());
     for (const auto &it : items) grouped[offset[it.fiber % np]++] = it;
     items.swap(grouped);
   }
   rv_failure = vf::RestFailure{};
-  rv_split[0] = rv_split[1] = rv_split[2] = rv_split[3] = 0;
+  rv_split = vf::RankFact{};
   rv_nchains = 0;
   rv_rodmax = 0.0;
   rv_rodmin = HUGE_VAL;
   rv_bytes = 0;
   char *out = nullptr;
   const int nout = comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
-                                    sizeof(FiberItem), 1, count.data(), fiber_rows, 1, out,
-                                    (1 + NVAL) * sizeof(double), (void *) this);
+                                    sizeof(vf::FiberItem), 1, count.data(), fiber_rows, 1, out,
+                                    vf::REST_ROW * sizeof(double), (void *) this);
   // the items and what the rendezvous rank holds: first the items it got, the rows it made and
   // its work space, then the rows on their way back
-  note_bytes(items.capacity() * sizeof(FiberItem) +
-             std::max(rv_bytes, rv_rowbytes + (bigint) (nout * (1 + NVAL) * sizeof(double))));
-  std::vector<FiberItem>().swap(items);
+  note_bytes(items.capacity() * sizeof(vf::FiberItem) +
+             std::max(rv_bytes, rv_rowbytes + (bigint) (nout * vf::REST_ROW * sizeof(double))));
+  std::vector<vf::FiberItem>().swap(items);
 
-  long long v[4];
-  std::copy(rv_split, rv_split + 4, v);
-  if (first_over_ranks(rv_split[0] > 0 ? (double) rv_split[0] : HUGE_VAL, v)) {
+  if (vf_mpi::first_over_ranks(world, rv_split)) {
     memory->sfree(out);
-    return fmt::format("molecule {} holds {} chains", v[0], v[1]);
+    return vf::split_text(rv_split.v);
   }
   stop_on_failure(rv_failure);
 
-  std::vector<std::pair<tagint, int>> owner(local.size());    // (atom ID, local index)
-  for (size_t b = 0; b < local.size(); b++) owner[b] = {tag[local[b]], local[b]};
-  std::sort(owner.begin(), owner.end());
+  std::vector<int64_t> tags(local.size());
+  for (size_t b = 0; b < local.size(); b++) tags[b] = tag[local[b]];
+  std::vector<int> where;
   const double *rows = (const double *) out;
-  for (int k = 0; k < nout; k++) {
-    const double *r = rows + (bigint) k * (1 + NVAL);
-    auto it = std::lower_bound(owner.begin(), owner.end(),
-                               std::pair<tagint, int>{(tagint) r[0], -1});
-    if (it == owner.end() || it->first != (tagint) r[0])
-      error->one(FLERR, "Fix beadrod {}: rest state of bead {} came to the wrong rank", id,
-                 (tagint) r[0]);
-    std::copy(r + 1, r + 1 + NVAL, bead[it->second]);
-  }
+  const std::string lost = vf::place_rows(rows, nout, tags, id, where);
+  if (!lost.empty()) error->one(FLERR, lost);
+  for (int k = 0; k < nout; k++)
+    std::copy(rows + (bigint) k * vf::REST_ROW + 1, rows + (bigint) (k + 1) * vf::REST_ROW,
+              bead[local[where[k]]]);
   memory->sfree(out);
-  if (nout != (int) local.size())
-    error->one(FLERR, "Fix beadrod {}: {} of {} beads got no rest state", id,
-               (int) local.size() - nout, (int) local.size());
   MPI_Allreduce(&rv_nchains, &nfibers, 1, MPI_INT, MPI_SUM, world);
   MPI_Allreduce(&rv_rodmax, &rodmax, 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&rv_rodmin, &rodmin, 1, MPI_DOUBLE, MPI_MIN, world);
@@ -545,9 +327,8 @@ std::string FixBeadRod::capture_by_fiber(const std::vector<int> &local)
 int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *&outbuf,
                            void *ptr)
 {
-  static_assert(NVAL == vf::REST_NVAL, "the per-bead state is the core's packed row");
   auto *fix = (FixBeadRod *) ptr;
-  const auto *in = (const FiberItem *) inbuf;
+  const auto *in = (const vf::FiberItem *) inbuf;
   const int np = fix->comm->nprocs;
   const std::vector<int> count = vf::rows_per_owner(in, n, np);
   fix->memory->create(proclist, np, "beadrod:proclist");    // rows per owner
@@ -562,14 +343,17 @@ int FixBeadRod::fiber_rows(int n, char *inbuf, int &flag, int *&proclist, char *
     vf_lammps::minimum_image(fix->domain, FLERR, d);
   };
   const vf::FiberRowStats s =
-      vf::fiber_rows(in, n, np, fix->rest_straight, min_image, (double *) outbuf);
+      vf::fiber_rows(in, n, np, fix->opt.rest_straight, min_image, (double *) outbuf);
   fix->rv_failure = s.failure;
-  fix->rv_split[0] = s.split_fiber;
-  fix->rv_split[1] = s.split_chains;
+  if (s.split_fiber > 0) {
+    fix->rv_split.key = (double) s.split_fiber;
+    fix->rv_split.v[0] = s.split_fiber;
+    fix->rv_split.v[1] = s.split_chains;
+  }
   fix->rv_nchains = s.nchains;
   fix->rv_rodmax = s.rodmax;
   fix->rv_rodmin = s.rodmin;
-  fix->rv_bytes = (bigint) n * sizeof(FiberItem) + rowbytes + (bigint) s.bytes;
+  fix->rv_bytes = (bigint) n * sizeof(vf::FiberItem) + rowbytes + (bigint) s.bytes;
   fix->rv_rowbytes = rowbytes;
   flag = 2;    // new output datums
   return (int) nbeads;
@@ -583,34 +367,28 @@ void FixBeadRod::capture_gathered(const std::vector<int> &local)
 {
   const tagint *tag = atom->tag;
   std::vector<vf::RestBead> mine;
-  std::vector<int64_t> bonds;
+  std::vector<int64_t> pairs, bonds;
   for (int i : local) {
-    vf::RestBead b{};
-    b.tag = tag[i];
-    domain->unmap(atom->x[i], atom->image[i], b.x);
-    for (int k = 0; k < 4; k++) b.quat[k] = quat()[i][k];
-    b.radius = atom->radius[i];
-    mine.push_back(b);
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;    // turned off: no rod
-      bonds.push_back(tag[i]);
-      bonds.push_back(atom->bond_atom[i][m]);
-    }
+    double x[3];
+    domain->unmap(atom->x[i], atom->image[i], x);
+    mine.push_back(vf::rest_bead(tag[i], x, quat()[i], atom->radius[i]));
+    vf::live_bonds(atom->num_bond[i], atom->bond_type[i], atom->bond_atom[i], bonds);
+    vf::bond_pairs(tag[i], bonds, pairs);
   }
   int offset = 0;
-  const std::vector<vf::RestBead> all = allgather(mine, &offset);
-  const std::vector<int64_t> allbonds = allgather(bonds);
+  const std::vector<vf::RestBead> all = vf_mpi::allgather(world, mine, &offset);
+  const std::vector<int64_t> allpairs = vf_mpi::allgather(world, pairs);
   const vf::MinimumImage min_image = [this](double d[3]) {
     vf_lammps::minimum_image(domain, FLERR, d);
   };
-  const vf::FiberChains chains = vf::order_fibers(all, allbonds, min_image);
-  note_bytes(mine.capacity() * sizeof(vf::RestBead) + bonds.capacity() * sizeof(int64_t) +
-             all.capacity() * sizeof(vf::RestBead) + allbonds.capacity() * sizeof(int64_t) +
+  const vf::FiberChains chains = vf::order_fibers(all, allpairs, min_image);
+  note_bytes(mine.capacity() * sizeof(vf::RestBead) + pairs.capacity() * sizeof(int64_t) +
+             all.capacity() * sizeof(vf::RestBead) + allpairs.capacity() * sizeof(int64_t) +
              chains.bytes);
   stop_on_failure(chains.failure);
   for (size_t b = 0; b < local.size(); b++)
-    store_row(vf::rest_row(all, chains, offset + (int) b, rest_straight, min_image),
-              bead[local[b]]);
+    vf::pack_row(vf::rest_row(all, chains, offset + (int) b, opt.rest_straight, min_image),
+                 bead[local[b]]);
   nfibers = chains.nchains;
   rodmax = chains.rodmax;
   rodmin = chains.rodmin;
@@ -623,12 +401,8 @@ void FixBeadRod::init()
   if (!announced) restore_from_restart();    // first run after the fix was defined
 
   // the rest rod lengths come from the per-bead state (captured or restored)
-  double lmax = 0.0, lmin = HUGE_VAL;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && bead[i][NEXT] != 0.0) {
-      lmax = std::max(lmax, bead[i][LNEXT]);
-      lmin = std::min(lmin, bead[i][LNEXT]);
-    }
+  double lmax, lmin;
+  vf::rest_rod_range(bead, atom->mask, groupbit, atom->nlocal, lmax, lmin);
   MPI_Allreduce(&lmax, &rodmax, 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&lmin, &rodmin, 1, MPI_DOUBLE, MPI_MIN, world);
 
@@ -679,29 +453,26 @@ void FixBeadRod::restore_from_restart()
   std::string how = "captured when the fix was defined";
   if (mode >= 0) {
     how = "restored from the restart file";
-    if (rest_given && !rest_straight && mode == 1)
+    if (opt.rest_given && !opt.rest_straight && mode == 1)
       error->all(FLERR, "Fix beadrod {}: the restart file holds a straight rest state; rest "
                         "geometry cannot recover the geometry it replaced: drop the rest keyword, "
                         "or use a new fix ID to capture the current geometry", id);
-    if (rest_given && rest_straight && mode == 0) {
+    if (opt.rest_given && opt.rest_straight && mode == 0) {
       for (int i = 0; i < atom->nlocal; i++)
         for (int k : {D0X, D0Y, D0Z, PHI0}) bead[i][k] = 0.0;
       how = "restored from the restart file and made straight (rest straight)";
     }
-    if (!rest_given) rest_straight = mode;
-    // fibers: beads that start a chain
-    int n = 0;
-    for (int i = 0; i < atom->nlocal; i++)
-      if ((atom->mask[i] & groupbit) && bead[i][PREV] == 0.0 && bead[i][NEXT] != 0.0) n++;
+    if (!opt.rest_given) opt.rest_straight = mode;
+    int n = vf::fiber_starts(bead, atom->mask, groupbit, atom->nlocal);
     MPI_Allreduce(&n, &nfibers, 1, MPI_INT, MPI_SUM, world);
     natoms_known = -1;    // check the topology against the restored state
-    checked = 0;
+    book.checked = 0;
   }
   const bigint nbeads = group->count(igroup);    // collective
   if (comm->me == 0)
     utils::logmesg(lmp, "fix beadrod: {} fibers, {} beads, rest state {} ({}), E = {} G = {}\n",
-                   nfibers, nbeads, rest_straight ? "straight" : "geometry", how,
-                   youngs, shear);
+                   nfibers, nbeads, opt.rest_straight ? "straight" : "geometry", how,
+                   opt.youngs, opt.shear);
   announced = 1;
 }
 
@@ -720,71 +491,49 @@ bool FixBeadRod::check_topology()
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
-  const int np = comm->nprocs;
   // every rod as seen from each of its beads, and every bond between two beads of the group,
   // to the rank of the pair's first atom ID: the memory per rank scales with its beads
-  std::vector<LinkItem> items;
+  std::vector<vf::LinkItem> items;
   std::vector<int> procs;
-  auto add = [&](tagint t, tagint u, int kind_low, int kind_high) {
-    const tagint a = std::min(t, u), b = std::max(t, u);
-    items.push_back({a, b, t == a ? kind_low : kind_high, comm->me});
-    procs.push_back((int) (a % np));
+  std::vector<int64_t> bonds;
+  auto in_group = [&](tagint t) {
+    const int j = atom->map(t);
+    return j >= 0 && (mask[j] & groupbit);
   };
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    for (int side : {PREV, NEXT})
-      if (bead[i][side] != 0.0) add(tag[i], (tagint) bead[i][side], vf::ROD_A, vf::ROD_B);
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;
-      const int j = atom->map(atom->bond_atom[i][m]);
-      if (j >= 0 && (mask[j] & groupbit)) add(tag[i], atom->bond_atom[i][m], vf::BOND, vf::BOND);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) {
+      vf::live_bonds(atom->num_bond[i], atom->bond_type[i], atom->bond_atom[i], in_group, bonds);
+      vf::link_items(tag[i], (tagint) bead[i][PREV], (tagint) bead[i][NEXT], bonds, comm->me,
+                     comm->nprocs, items, procs);
     }
-  }
-  rv_newbond[0] = rv_newbond[1] = rv_newbond[2] = rv_newbond[3] = 0;
-  rv_cut[0] = rv_cut[1] = rv_cut[2] = rv_cut[3] = 0;
+  rv_newbond = rv_cut = vf::RankFact{};
   rv_ncut = 0;
   char *out = nullptr;
   const int nout = comm->rendezvous(RENDEZVOUS_ALL2ALL, (int) items.size(), (char *) items.data(),
-                                    sizeof(LinkItem), 0, procs.data(), link_check, 0, out,
-                                    sizeof(LinkItem), (void *) this);
-  std::vector<LinkItem>().swap(items);
+                                    sizeof(vf::LinkItem), 0, procs.data(), link_check, 0, out,
+                                    sizeof(vf::LinkItem), (void *) this);
+  std::vector<vf::LinkItem>().swap(items);
 
-  long long v[4];
-  std::copy(rv_newbond, rv_newbond + 4, v);
-  if (first_over_ranks(rv_newbond[0] > 0 ? (double) rv_newbond[0] : HUGE_VAL, v)) {
+  if (vf_mpi::first_over_ranks(world, rv_newbond)) {
     memory->sfree(out);
-    error->all(FLERR, "Fix beadrod {}: a new bond joins beads {} and {} since the rest state was "
-                      "captured, and a new rod has no rest state: unfix the fix and define it "
-                      "again to capture a new one", id, v[0], v[1]);
+    error->all(FLERR, vf::new_bond_text(id, rv_newbond.v));
   }
   int ncut = 0;
   MPI_Allreduce(&rv_ncut, &ncut, 1, MPI_INT, MPI_SUM, world);
   if (ncut > 0) {
-    const auto *cut = (const LinkItem *) out;
+    const auto *cut = (const vf::LinkItem *) out;
     for (int k = 0; k < nout; k++)
-      for (tagint t : {cut[k].a, cut[k].b}) {
+      for (tagint t : {(tagint) cut[k].a, (tagint) cut[k].b}) {
         const int i = atom->map(t);
         if (i < 0 || i >= nlocal || !(mask[i] & groupbit)) continue;
-        const tagint u = t == cut[k].a ? cut[k].b : cut[k].a;
-        for (int side : {PREV, NEXT})
-          if ((tagint) bead[i][side] == u) cut_rod(bead[i], side);
+        vf::cut_rods_to(bead[i], t == cut[k].a ? cut[k].b : cut[k].a);
       }
-    std::copy(rv_cut, rv_cut + 4, v);
-    first_over_ranks(rv_cut[0] > 0 ? (double) rv_cut[0] : HUGE_VAL, v);
-    const std::string first =
-        v[2] == 0 ? fmt::format("the bond of the rod between beads {} and {} was deleted", v[0], v[1])
-                  : fmt::format("bead {}, the rod partner of bead {}, is gone (deleted, lost or "
-                                "removed from group {})", v[2], v[2] == v[0] ? v[1] : v[0],
-                                group->names[igroup]);
-    int n = 0;
-    for (int i = 0; i < nlocal; i++)
-      if ((mask[i] & groupbit) && bead[i][PREV] == 0.0 && bead[i][NEXT] != 0.0) n++;
+    vf_mpi::first_over_ranks(world, rv_cut);
+    const std::string first = vf::cut_text(rv_cut.v, group->names[igroup]);
+    int n = vf::fiber_starts(bead, mask, groupbit, nlocal);
     MPI_Allreduce(&n, &nfibers, 1, MPI_INT, MPI_SUM, world);
-    if (comm->me == 0)
-      utils::logmesg(lmp, "fix beadrod {}: {} rods removed ({}{}): the fibers are cut there and "
-                          "keep their rest states; now {} fibers\n", id, ncut, first,
-                     ncut > 1 ? ", ..." : "", nfibers);
-    checked = 0;    // the time-step check is redone
+    if (comm->me == 0) utils::logmesg(lmp, vf::cut_report(id, ncut, first, nfibers));
+    book.checked = 0;    // the time-step check is redone
   }
   memory->sfree(out);
   natoms_known = atom->natoms;
@@ -792,65 +541,24 @@ bool FixBeadRod::check_topology()
   return ncut > 0;
 }
 
-// rendezvous: the rods and bonds of the pairs whose first atom ID maps here. A rod stays when
-// both its beads hold it and a bond joins them; a bond without a rod is new. Returns the rods
-// to cut to the ranks that hold them; notes the first cut and the first new bond (lowest pair).
+// rendezvous: the rods and bonds of the pairs whose first atom ID maps here (core
+// vf::check_links): the rods to cut go back to the ranks that hold them; notes the first cut
+// and the first new bond (lowest pair)
 int FixBeadRod::link_check(int n, char *inbuf, int &flag, int *&proclist, char *&outbuf,
                            void *ptr)
 {
   auto *fix = (FixBeadRod *) ptr;
-  const auto *in = (const LinkItem *) inbuf;
-  std::vector<int> order(n);
-  for (int k = 0; k < n; k++) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](int x, int y) {
-    return in[x].a < in[y].a || (in[x].a == in[y].a && in[x].b < in[y].b);
-  });
-  std::vector<LinkItem> back;
-  std::vector<int> dest;
-  for (int first = 0, last = 0; first < n; first = last) {
-    const tagint a = in[order[first]].a, b = in[order[first]].b;
-    int kinds = 0;
-    for (last = first; last < n && in[order[last]].a == a && in[order[last]].b == b; last++)
-      kinds |= in[order[last]].kind;
-    const vf::LinkFate fate = vf::link_fate(kinds);
-    if (fate == vf::LinkFate::NEW_BOND) {
-      if (fix->rv_newbond[0] == 0 || a < fix->rv_newbond[0] ||
-          (a == fix->rv_newbond[0] && b < fix->rv_newbond[1])) {
-        fix->rv_newbond[0] = a;
-        fix->rv_newbond[1] = b;
-      }
-      continue;
-    }
-    if (fate == vf::LinkFate::INTACT) continue;
-    fix->rv_ncut++;    // rods cut
-    const tagint gone = fate == vf::LinkFate::A_GONE ? a : fate == vf::LinkFate::B_GONE ? b : 0;
-    if (fix->rv_cut[0] == 0 || a < fix->rv_cut[0] ||
-        (a == fix->rv_cut[0] && b < fix->rv_cut[1])) {
-      fix->rv_cut[0] = a;
-      fix->rv_cut[1] = b;
-      fix->rv_cut[2] = gone;
-    }
-    for (int k = first; k < last; k++)
-      if (in[order[k]].kind != vf::BOND) {
-        back.push_back({a, b, 0, in[order[k]].proc});
-        dest.push_back(in[order[k]].proc);
-      }
-  }
-  const int nout = (int) back.size();
+  const vf::LinkCheck c = vf::check_links((const vf::LinkItem *) inbuf, n);
+  fix->rv_ncut = c.ncut;
+  fix->rv_cut = c.cut;
+  fix->rv_newbond = c.new_bond;
+  const int nout = (int) c.back.size();
   fix->memory->create(proclist, std::max(nout, 1), "beadrod:proclist");
-  std::copy(dest.begin(), dest.end(), proclist);
-  outbuf = (char *) fix->memory->smalloc(std::max(nout, 1) * sizeof(LinkItem), "beadrod:cuts");
-  if (nout > 0) memcpy(outbuf, back.data(), nout * sizeof(LinkItem));
+  std::copy(c.dest.begin(), c.dest.end(), proclist);
+  outbuf = (char *) fix->memory->smalloc(std::max(nout, 1) * sizeof(vf::LinkItem), "beadrod:cuts");
+  if (nout > 0) memcpy(outbuf, c.back.data(), nout * sizeof(vf::LinkItem));
   flag = 2;    // new output datums
   return nout;
-}
-
-// remove the rod on one side (PREV or NEXT) of a bead (core rest_state.h: vf::cut_rod)
-void FixBeadRod::cut_rod(double *row, int side)
-{
-  vf::RestRow r = load_row(row);
-  vf::cut_rod(r, side == NEXT);
-  store_row(r, row);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -943,22 +651,12 @@ void FixBeadRod::refresh_axes()
 // dim 2: per-atom array (3 columns), dim 1: per-atom vector or global vector (dt_stable, 2)
 void *FixBeadRod::extract(const char *name, int &dim)
 {
-  // both are filled from the next force evaluation on (setup_pre_force)
-  if (strcmp(name, "bead_axis") == 0) {
-    axis_wanted = 1;
-    dim = 2;
-    return (void *) axis;
-  }
-  if (strcmp(name, "bead_length") == 0) {
-    axis_wanted = 1;
-    dim = 1;
-    return (void *) carried;
-  }
-  if (strcmp(name, "dt_stable") == 0) {
-    dim = 1;
-    return (void *) dt_stable;
-  }
-  return nullptr;
+  // the bead axes and lengths are filled from the next force evaluation on (setup_pre_force)
+  const vf::BeadField what = vf::bead_field(name, dim);
+  if (what == vf::BeadField::AXIS || what == vf::BeadField::LENGTH) axis_wanted = 1;
+  if (what == vf::BeadField::AXIS) return (void *) axis;
+  if (what == vf::BeadField::LENGTH) return (void *) carried;
+  return what == vf::BeadField::DT_STABLE ? (void *) book.dt_stable : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -973,38 +671,31 @@ std::string FixBeadRod::likely_cause() const
                      "torsion {:.6g}: most likely an unstable run (a time step above the stable "
                      "step with dtcheck warn, or axial/torsion springs softened by dtcheck auto "
                      "or scale/* so far that they no longer hold the fiber together); use a "
-                     "smaller timestep or less softening", update->dt, dt_stable[0],
-                     limiting.empty() ? "not checked" : limiting, scale_axial, scale_torsion);
+                     "smaller timestep or less softening", update->dt, book.dt_stable[0],
+                     book.limiting.empty() ? "not checked" : book.limiting, mat.scale_axial,
+                     mat.scale_torsion);
 }
 
 void FixBeadRod::check_strain(int i, int j)
 {
-  double d[3];
-  vf::sub3(atom->x[j], atom->x[i], d);
   const double l0 = bead[i][LNEXT];
-  const double strain = (vf::len3(d) - l0) / l0;
-  strain_local = std::max(strain_local, std::fabs(strain));
-  if (strain_max > 0.0 && !(std::fabs(strain) <= strain_max))    // NaN too
+  const vf::RodStrain s = vf::rod_strain(book, atom->x[i], atom->x[j], l0, opt.strain_max);
+  if (s.beyond)
     error->one(FLERR, "Fix beadrod {}: the rod between beads {} and {} has strain {:.4g} "
                       "(length {:.6g} m, rest {:.6g} m) at step {}, beyond strain/max {:g}; {} "
                       "(strain/max none switches this check off)", id, atom->tag[i],
-               (tagint) bead[i][NEXT], strain, vf::len3(d), l0, update->ntimestep, strain_max,
+               (tagint) bead[i][NEXT], s.strain, s.length, l0, update->ntimestep, opt.strain_max,
                likely_cause());
 }
 
 void FixBeadRod::check_speed()
 {
-  if (!(speed_max > 0.0)) return;
-  double **v = atom->v;
-  const double v2max = speed_max * speed_max;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const double v2 = vf::dot3(v[i], v[i]);
-    if (!(v2 <= v2max))    // NaN too
-      error->one(FLERR, "Fix beadrod {}: bead {} moves at {:.6g} m/s at step {}, beyond "
-                        "speed/max {:g} m/s; {} (speed/max none switches this check off)", id,
-                 atom->tag[i], std::sqrt(v2), update->ntimestep, speed_max, likely_cause());
-  }
+  double speed = 0.0;
+  const int i = vf::too_fast(atom->v, atom->mask, groupbit, atom->nlocal, opt.speed_max, speed);
+  if (i >= 0)
+    error->one(FLERR, "Fix beadrod {}: bead {} moves at {:.6g} m/s at step {}, beyond "
+                      "speed/max {:g} m/s; {} (speed/max none switches this check off)", id,
+               atom->tag[i], speed, update->ntimestep, opt.speed_max, likely_cause());
 }
 
 // per-step work arrays for owned + ghost beads
@@ -1014,7 +705,7 @@ void FixBeadRod::grow_buffers(int nall)
   nmax_buf = atom->nmax;
   memory->destroy(fbuf);
   memory->destroy(frame);
-  memory->create(fbuf, nmax_buf, NSLOT * NFB, "beadrod:fbuf");
+  memory->create(fbuf, nmax_buf, vf::LOAD_VALUES, "beadrod:fbuf");
   memory->create(frame, nmax_buf, 6, "beadrod:frame");
 }
 
@@ -1026,24 +717,12 @@ void FixBeadRod::compute()
   if (atom->natoms != natoms_known || atom->nbonds != nbonds_known)
     if (check_topology()) check_timestep();    // fibers cut during the run
   guard = 1;
-  strain_local = 0.0;
-  strain_all = -1.0;    // reduced on request (f_ID[7])
+  book.start_guards();
   evaluate();
   guard = 0;
   check_speed();
-
   // the three slots are summed in a fixed order: the same result on any number of ranks
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  double **f = atom->f, **torque = atom->torque;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double *b = fbuf[i];
-    for (int k = 0; k < 3; k++) {
-      f[i][k] += (b[k] + b[NFB + k]) + b[2 * NFB + k];
-      torque[i][k] += (b[3 + k] + b[NFB + 3 + k]) + b[2 * NFB + 3 + k];
-    }
-  }
+  vf::add_loads(fbuf, atom->mask, groupbit, atom->nlocal, atom->f, atom->torque);
 }
 
 // all loads of the fibers into fbuf (owned beads, after the reverse communication) and the
@@ -1051,43 +730,27 @@ void FixBeadRod::compute()
 void FixBeadRod::evaluate()
 {
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  grow_buffers(nall);
+  grow_buffers(nlocal + atom->nghost);
   vf_lammps::forward_comm(comm, this);
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = this->quat();
-  for (int i = 0; i < nall; i++) {
-    for (int k = 0; k < NSLOT * NFB; k++) fbuf[i][k] = 0.0;
-    vf::material_frame(quat[i], &bead[i][E3X], &bead[i][ETAX], frame[i], frame[i] + 3);
-  }
-  auto state = [&](int k) {
-    return vf::RodState{x[k], v[k], omega[k], quat[k], frame[k], frame[k] + 3};
-  };
-  const int *mask = atom->mask;
-  const vf::FiberMaterial mat{youngs, shear, tau, scale_axial, scale_bending, scale_torsion};
+  const vf::FiberArrays arrays{atom->x, atom->v, atom->omega, quat(), bead, atom->radius, frame,
+                               fbuf};
+  vf::reset_loads(arrays, nlocal + atom->nghost);
+  double *energy = book.energy;
   energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
 
   // the partners found by this step's refresh_axes (pre_force), if any
   const bool linked = links_ready && links.size() == 2 * (size_t) nlocal;
   links_ready = 0;
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit) || !on_fiber(i)) continue;
-    const double *row = bead[i];
+    if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
     const int j = linked ? links[2 * i + 1] : partner(i, NEXT);
     const int h = linked ? links[2 * i] : partner(i, PREV);
-    const vf::RodState si = state(i);
-    vf::RodState sh{}, sj{};
-    if (h >= 0) sh = state(h);
-    if (j >= 0) sj = state(j);
-    const vf::BeadRest rest{row[LPREV], row[LNEXT], row[DNEXT], row[PHI0], &row[D0X]};
-    vf::bead_terms(mat, rest, 2.0 * atom->radius[i], si, h >= 0 ? &sh : nullptr,
-                   j >= 0 ? &sj : nullptr, &fbuf[i][NFB * SELF],
-                   h >= 0 ? &fbuf[h][NFB * FROM_NEXT] : nullptr,
-                   j >= 0 ? &fbuf[j][NFB * FROM_PREV] : nullptr, energy);
+    vf::bead_loads(mat, arrays, i, h, j, energy);
     if (guard && j >= 0) check_strain(i, j);
   }
 
   vf_lammps::reverse_comm(comm, this);
-  energy_reduced = 0;
+  book.energy_reduced = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -1101,97 +764,68 @@ void FixBeadRod::evaluate()
 // the highest mode with the stiffness factors sa, sb, st (left in place)
 vf::StiffnessMode FixBeadRod::highest_mode(double sa, double sb, double st)
 {
-  scale_axial = sa;
-  scale_bending = sb;
-  scale_torsion = st;
-  const double tau_run = tau;
-  tau = 0.0;    // the stiffness alone (the damping enters through stable_dt)
+  mat.scale_axial = sa;
+  mat.scale_bending = sb;
+  mat.scale_torsion = st;
+  mat.tau = 0.0;    // the stiffness alone (the damping enters through stable_dt)
   grow_buffers(atom->nlocal + atom->nghost);
 
-  std::vector<int> dofs;
   vf::StiffnessProbe probe;
-  double **q = quat();
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && on_fiber(i)) {
-      dofs.push_back(i);
-      probe.tag.push_back(atom->tag[i]);
-      probe.x.push_back(atom->x[i]);
-      probe.quat.push_back(q[i]);
-      probe.mass.push_back(atom->rmass[i]);
-      probe.radius.push_back(atom->radius[i]);
-    }
+  const std::vector<int> dofs = vf::probe_beads(probe, atom->nlocal, atom->mask, groupbit, bead,
+                                                atom->tag, atom->x, quat(), atom->rmass,
+                                                atom->radius);
   probe.rodmin = rodmin;
-  probe.sum = [&](double *v, int n) {
-    const std::vector<double> in(v, v + n);
-    MPI_Allreduce(in.data(), v, n, MPI_DOUBLE, MPI_SUM, world);
-  };
-  probe.max = [&](double v) {
-    double out = 0.0;
-    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, world);
-    return out;
-  };
+  probe.sum = vf_mpi::sum_in_place(world);
+  probe.max = vf_mpi::largest(world);
   probe.evaluate = [&](double *load, double e[4]) {
     comm->forward_comm();    // ghost positions
     evaluate();
-    MPI_Allreduce(energy, e, 4, MPI_DOUBLE, MPI_SUM, world);
-    for (size_t a = 0; a < dofs.size(); a++) {
-      const double *b = fbuf[dofs[a]];
-      for (int k = 0; k < 6; k++) load[6 * a + k] = (b[k] + b[NFB + k]) + b[2 * NFB + k];
-    }
+    MPI_Allreduce(book.energy, e, 4, MPI_DOUBLE, MPI_SUM, world);
+    vf::probe_loads(fbuf, dofs, load);
   };
   const vf::StiffnessMode m = vf::highest_mode(probe);
   comm->forward_comm();    // restore the ghost positions
-  tau = tau_run;
+  mat.tau = opt.tau;
   return m;
 }
 
 void FixBeadRod::check_timestep()
 {
   const double dt = update->dt;
-  const double key[8] = {dt, tau, scale_user[0], scale_user[1], scale_user[2], (double) dtcheck,
-                         (double) atom->natoms, (double) atom->nbonds};
-  if (!(checked && std::equal(key, key + 8, checked_key))) {
-    const vf::StepCheck c = vf::check_step(dt, tau, dtcheck, scale_user, [&](double sa, double sb,
-                                                                          double st) {
-      return highest_mode(sa, sb, st);
-    });
+  double key[8];
+  vf::BeadRodBook::step_key(dt, opt, (double) atom->natoms, (double) atom->nbonds, key);
+  if (!book.step_current(key)) {
+    const vf::StepCheck c = vf::check_step(dt, opt.tau, opt.dtcheck, opt.scale_user,
+                                           [&](double sa, double sb, double st) {
+                                             return highest_mode(sa, sb, st);
+                                           });
     if (comm->me == 0)
       for (const auto &note : c.notes) utils::logmesg(lmp, note);
     if (!c.error.empty()) error->all(FLERR, c.error);
     if (!c.warning.empty() && comm->me == 0) error->warning(FLERR, c.warning);
-    scale_axial = c.scale[0];
-    scale_bending = c.scale[1];
-    scale_torsion = c.scale[2];
-    dt_stable[0] = c.dt_stable[0];
-    dt_stable[1] = c.dt_stable[1];
-    limiting = c.limiting;
-    std::copy(key, key + 8, checked_key);
-    checked = 1;
+    book.accept(c, key, mat);
   }
-  const double scale[3] = {scale_axial, scale_bending, scale_torsion};
-  if (comm->me == 0) utils::logmesg(lmp, vf::step_report(dt_stable, limiting, dt, scale));
+  if (comm->me == 0) utils::logmesg(lmp, book.report(dt, mat));
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixBeadRod::compute_scalar()
 {
-  if (!energy_reduced) {
-    MPI_Allreduce(energy, energy_all, 4, MPI_DOUBLE, MPI_SUM, world);
-    energy_reduced = 1;
+  if (!book.energy_reduced) {
+    MPI_Allreduce(book.energy, book.energy_all, 4, MPI_DOUBLE, MPI_SUM, world);
+    book.energy_reduced = 1;
   }
-  return energy_all[0] + energy_all[1] + energy_all[2] + energy_all[3];
+  return book.scalar();
 }
 
+// f_ID[1..7]: energies (reduced with the scalar), stable steps, largest strain (on request)
 double FixBeadRod::compute_vector(int n)
 {
-  if (n == 6) {
-    if (strain_all < 0.0) MPI_Allreduce(&strain_local, &strain_all, 1, MPI_DOUBLE, MPI_MAX, world);
-    return std::max(strain_all, 0.0);
-  }
-  if (n >= 4) return dt_stable[n - 4];
-  compute_scalar();
-  return energy_all[n];
+  if (n == 6 && book.strain_all < 0.0)
+    MPI_Allreduce(&book.strain_local, &book.strain_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (n < 4) compute_scalar();
+  return book.vector(n);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1208,7 +842,7 @@ void FixBeadRod::grow_arrays(int nmax)
 void FixBeadRod::set_arrays(int i)
 {
   for (int k = 0; k < NVAL; k++) bead[i][k] = 0.0;
-  if (own_orient) set_orient_identity(i);
+  if (own_orient) vf::set_identity(orient[i]);
 }
 
 void FixBeadRod::copy_arrays(int i, int j, int /*delflag*/)
@@ -1241,7 +875,7 @@ int FixBeadRod::pack_restart(int i, double *buf)
   const int size = size_restart(0);
   buf[0] = size;
   for (int k = 0; k < NVAL; k++) buf[k + 1] = bead[i][k];
-  buf[NVAL + 1] = rest_straight;
+  buf[NVAL + 1] = opt.rest_straight;
   if (own_orient)
     for (int k = 0; k < 4; k++) buf[NVAL + 2 + k] = orient[i][k];
   return size;
@@ -1303,7 +937,7 @@ void FixBeadRod::unpack_forward_comm(int n, int first, double *buf)
 
 int FixBeadRod::pack_reverse_comm(int n, int first, double *buf)
 {
-  const int nv = NSLOT * NFB;
+  const int nv = vf::LOAD_VALUES;
   int m = 0;
   for (int i = first; i < first + n; i++)
     for (int k = 0; k < nv; k++) buf[m++] = fbuf[i][k];
@@ -1312,7 +946,7 @@ int FixBeadRod::pack_reverse_comm(int n, int first, double *buf)
 
 void FixBeadRod::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  const int nv = NSLOT * NFB;
+  const int nv = vf::LOAD_VALUES;
   int m = 0;
   for (int k = 0; k < n; k++)
     for (int d = 0; d < nv; d++) fbuf[list[k]][d] += buf[m++];
@@ -1321,5 +955,5 @@ void FixBeadRod::unpack_reverse_comm(int n, int *list, double *buf)
 double FixBeadRod::memory_usage()
 {
   return (double) atom->nmax * (NVAL + 4 * own_orient) * sizeof(double) +
-      (double) nmax_buf * (NSLOT * NFB + 6) * sizeof(double);
+      (double) nmax_buf * (vf::LOAD_VALUES + 6) * sizeof(double);
 }

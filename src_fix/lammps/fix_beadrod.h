@@ -7,6 +7,10 @@
 #define LMP_FIX_BEADROD_H
 
 #include "fix.h"
+#include "beadrod_book.h"
+#include "beadrod_options.h"
+#include "fiber_terms.h"
+#include "fiber_topology.h"
 #include "rest_state.h"
 #include "stability.h"
 
@@ -49,33 +53,20 @@ class FixBeadRod : public Fix {
   void *extract(const char *, int &) override;
 
   // per-bead state, one row of `bead` per atom (owned and ghost)
-  enum { PREV, NEXT, LPREV, LNEXT, DPREV, DNEXT, D0X, D0Y, D0Z, PHI0, E3X, E3Y, E3Z,
-         ETAX, ETAY, ETAZ, NVAL };
+  // (the core's packed rest row, rest_exchange.h)
+  enum { PREV = vf::REST_PREV, NEXT = vf::REST_NEXT, LPREV = vf::REST_LPREV,
+         LNEXT = vf::REST_LNEXT, D0X = vf::REST_D0X, D0Y, D0Z, PHI0 = vf::REST_PHI0,
+         E3X = vf::REST_E3X, ETAX = vf::REST_ETAX, NVAL = vf::REST_NVAL };
 
  private:
-  template <class T> std::vector<T> allgather(const std::vector<T> &in, int *offset = nullptr);
-  bool first_over_ranks(double key, long long vals[4]);
-  double youngs, shear;                              // E, G
-  double tau;                                        // Kelvin-Voigt retardation time
-  double scale_user[3];                              // scale/axial, bending, torsion keywords
-  double scale_axial, scale_bending, scale_torsion;  // factors in use (dtcheck auto may lower)
-  int rest_straight;                                 // 1 = straight rest state
-  int rest_given;                                    // the rest keyword was given
+  vf::BeadRodOptions opt;    // the keywords (core beadrod_options.h)
+  vf::FiberMaterial mat;     // moduli, damping and the stiffness factors in use (dtcheck auto may lower)
+  vf::BeadRodBook book;      // energies, guards, time-step check (core beadrod_book.h)
   int restore_mode;     // rest mode read from a restart file (-1: none pending)
   int announced;        // the rest state has been reported in the log
   int nfibers;
-  vf::StepRule dtcheck;
-  double energy[4], energy_all[4];    // axial, bending, torsion, bead alignment
-  int energy_reduced;
-  double dt_stable[2];    // largest accepted step, and that of the bending springs alone
   double rodmax, rodmin;                             // longest, shortest rest rod length
   bigint natoms_known, nbonds_known;                 // system size when topology was checked
-  double checked_key[8];                             // settings of the last time-step check
-  int checked;
-  std::string limiting;                              // name of the limiting mode
-  double strain_max;      // strain guard: largest |rod strain| allowed (0: off)
-  double speed_max;       // speed guard: largest bead speed allowed (0: off)
-  double strain_local, strain_all;    // largest |rod strain| of the last step: rank, all (< 0: not reduced)
   int guard;              // evaluate() checks the guards (not in the time-step probes)
   int axis_wanted;        // a fluid-load fix asked for bead_axis: refresh it every step
   // rod partners (PREV, NEXT local indices) of the owned beads found by refresh_axes in
@@ -93,7 +84,6 @@ class FixBeadRod : public Fix {
   int nmax_buf;
 
   double **quat() const;
-  void set_orient_identity(int i);
   void capture_rest_state();
   std::string molecules_are_fibers(const std::vector<int> &local);
   std::string capture_by_fiber(const std::vector<int> &local);
@@ -105,20 +95,19 @@ class FixBeadRod : public Fix {
   static int link_check(int, char *, int &, int *&, char *&, void *);
   // rest-state capture: results of the rendezvous callbacks on this rank, memory bookkeeping
   vf::RestFailure rv_failure;    // first failure of this rank's fibers
-  long long rv_conflict[4];      // a bond joining two molecules: its beads and molecules
-  long long rv_split[4];         // a molecule of several chains: its ID and chain count
+  vf::RankFact rv_conflict;      // a bond joining two molecules: its beads and molecules
+  vf::RankFact rv_split;         // a molecule of several chains: its ID and chain count
   int rv_nchains;
   // topology check: rods to cut on this rendezvous rank, the first of them (beads, gone bead;
   // gone 0: bond deleted), the first new bond
   int rv_ncut;
-  long long rv_cut[4], rv_newbond[4];
+  vf::RankFact rv_cut, rv_newbond;
   double rv_rodmax, rv_rodmin;
   bigint rv_bytes;                  // memory of the rendezvous step on this rank
   bigint rv_rowbytes;               // of which the rows it returns
   bigint capture_base, capture_peak;
   void restore_from_restart();
   bool check_topology();
-  void cut_rod(double *row, int side);
   void grow_buffers(int nall);
   void evaluate();
   void compute();

@@ -12,6 +12,10 @@
 #define VF_LIGGGHTS_FIX_BEADROD_H
 
 #include "fix.h"
+#include "beadrod_book.h"
+#include "beadrod_options.h"
+#include "fiber_terms.h"
+#include "rest_exchange.h"
 #include "rest_state.h"
 #include "stability.h"
 
@@ -52,26 +56,17 @@ class FixBeadRod : public Fix {
   void *extract(const char *, int &);
 
   // per-bead rest state, one row of `bead` per atom (owned and ghost)
-  enum { PREV, NEXT, LPREV, LNEXT, DPREV, DNEXT, D0X, D0Y, D0Z, PHI0, E3X, E3Y, E3Z,
-         ETAX, ETAY, ETAZ, NVAL };
+  // (the core's packed rest row, rest_exchange.h)
+  enum { PREV = vf::REST_PREV, NEXT = vf::REST_NEXT, LPREV = vf::REST_LPREV,
+         LNEXT = vf::REST_LNEXT, E3X = vf::REST_E3X, NVAL = vf::REST_NVAL };
 
  private:
-  double youngs, shear, tau;
-  double scale_user[3];
-  double scale_axial, scale_bending, scale_torsion;
-  int rest_straight;
+  vf::BeadRodOptions opt;    // the keywords (core beadrod_options.h)
+  vf::FiberMaterial mat;     // moduli, damping and the stiffness factors in use
+  vf::BeadRodBook book;      // energies, guards, time-step check (core beadrod_book.h)
   int nfibers;
-  vf::StepRule dtcheck;
-  double energy[4], energy_all[4];
-  int energy_reduced;
-  double dt_stable[2];
   double rodmax, rodmin;
   bigint natoms_known, nbonds_known;
-  double checked_key[8];
-  int checked;
-  std::string limiting;
-  double strain_max, speed_max;
-  double strain_local, strain_all;
   int guard;
   int axis_wanted;
   double **axis;
@@ -83,13 +78,11 @@ class FixBeadRod : public Fix {
   int nmax_buf;
   int keep_rows;    // the first setup's set_arrays pass over the group leaves the rows alone
 
-  void set_orient_identity(int i);
   void capture_rest_state();
   std::string molecules_are_fibers(const std::vector<int> &local);
   std::string capture_by_fiber(const std::vector<int> &local);
   void capture_gathered(const std::vector<int> &local);
   void stop_on_failure(const vf::RestFailure &f);
-  bool first_over_ranks(double key, long long vals[4]);
   void note_bytes(bigint step);
   bigint capture_base, capture_peak;    // memory of the rest-state capture on this rank
   bool check_topology();
