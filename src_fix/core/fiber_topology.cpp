@@ -122,6 +122,18 @@ void bond_pairs(int64_t tag, const std::vector<int64_t> &bonds, std::vector<int6
   }
 }
 
+FiberChains gathered_rows(const std::vector<RestBead> &all, const std::vector<int64_t> &allpairs,
+                          int offset, const std::vector<int> &local, bool straight,
+                          const MinimumImage &min_image, double *const *rows, std::size_t &bytes)
+{
+  FiberChains chains = order_fibers(all, allpairs, min_image);
+  bytes = all.capacity() * sizeof(RestBead) + allpairs.capacity() * sizeof(int64_t) + chains.bytes;
+  if (chains.failure.code == RestError::NONE)
+    for (std::size_t b = 0; b < local.size(); b++)
+      pack_row(rest_row(all, chains, offset + (int) b, straight, min_image), rows[local[b]]);
+  return chains;
+}
+
 std::string place_rows(const double *rows, int nrows, const std::vector<int64_t> &tags,
                        const std::string &id, std::vector<int> &where)
 {

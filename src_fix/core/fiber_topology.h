@@ -75,6 +75,13 @@ RestBead rest_bead(int64_t tag, const double x[3], const double quat[4], double 
 // the bonds of a bead as atom-ID pairs (order_fibers)
 void bond_pairs(int64_t tag, const std::vector<int64_t> &bonds, std::vector<int64_t> &pairs);
 
+// Gathered: every rank holds the whole group (all, allpairs) and writes the rows of its own
+// beads all[offset + b] into rows[local[b]] unless the fibers fail (the same failure on every
+// rank). bytes: the step's memory without the rank's own beads and pairs.
+FiberChains gathered_rows(const std::vector<RestBead> &all, const std::vector<int64_t> &allpairs,
+                          int offset, const std::vector<int> &local, bool straight,
+                          const MinimumImage &min_image, double *const *rows, std::size_t &bytes);
+
 // Where the rows (REST_ROW doubles each, atom ID first) go among the beads tags: where[k] is
 // the index of row k's bead. Returns the message of a row of a bead not here or of a bead
 // without a row ("" if none), for "Fix beadrod <id>: ...".

@@ -64,7 +64,6 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   mat = vf::FiberMaterial{opt.youngs, opt.shear, opt.tau, 1.0, 1.0, 1.0};
   restore_mode = -1;
   announced = 0;
-  guard = 0;
   axis_wanted = 0;
   links_ready = 0;
 
@@ -198,8 +197,8 @@ void FixBeadRod::capture_rest_state()
   if (!why.empty()) capture_gathered(local);
 
   double bytes = (double) capture_peak, bytes_max = 0.0, t = MPI_Wtime() - start, t_max = 0.0;
-  MPI_Allreduce(&bytes, &bytes_max, 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&t, &t_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  bytes_max = vf_mpi::largest(world)(bytes);
+  t_max = vf_mpi::largest(world)(t);
   if (comm->me == 0)
     utils::logmesg(lmp, "fix beadrod {}: rest state {} on {} ranks in {:.3g} s, buffers of at "
                         "most {:.3g} MB per rank\n", id,
@@ -381,14 +380,11 @@ void FixBeadRod::capture_gathered(const std::vector<int> &local)
   const vf::MinimumImage min_image = [this](double d[3]) {
     vf_lammps::minimum_image(domain, FLERR, d);
   };
-  const vf::FiberChains chains = vf::order_fibers(all, allpairs, min_image);
-  note_bytes(mine.capacity() * sizeof(vf::RestBead) + pairs.capacity() * sizeof(int64_t) +
-             all.capacity() * sizeof(vf::RestBead) + allpairs.capacity() * sizeof(int64_t) +
-             chains.bytes);
+  size_t bytes = 0;
+  const vf::FiberChains chains = vf::gathered_rows(all, allpairs, offset, local, opt.rest_straight,
+                                                   min_image, bead, bytes);
+  note_bytes(mine.capacity() * sizeof(vf::RestBead) + pairs.capacity() * sizeof(int64_t) + bytes);
   stop_on_failure(chains.failure);
-  for (size_t b = 0; b < local.size(); b++)
-    vf::pack_row(vf::rest_row(all, chains, offset + (int) b, opt.rest_straight, min_image),
-                 bead[local[b]]);
   nfibers = chains.nchains;
   rodmax = chains.rodmax;
   rodmin = chains.rodmin;
@@ -716,10 +712,8 @@ void FixBeadRod::compute()
   // topology changed since pre_force (minimization has none): collective
   if (atom->natoms != natoms_known || atom->nbonds != nbonds_known)
     if (check_topology()) check_timestep();    // fibers cut during the run
-  guard = 1;
   book.start_guards();
-  evaluate();
-  guard = 0;
+  evaluate(true);
   check_speed();
   // the three slots are summed in a fixed order: the same result on any number of ranks
   vf::add_loads(fbuf, atom->mask, groupbit, atom->nlocal, atom->f, atom->torque);
@@ -727,7 +721,7 @@ void FixBeadRod::compute()
 
 // all loads of the fibers into fbuf (owned beads, after the reverse communication) and the
 // elastic energies of this rank; atom->f and atom->torque are not touched
-void FixBeadRod::evaluate()
+void FixBeadRod::evaluate(bool guards)
 {
   const int nlocal = atom->nlocal;
   grow_buffers(nlocal + atom->nghost);
@@ -746,7 +740,7 @@ void FixBeadRod::evaluate()
     const int j = linked ? links[2 * i + 1] : partner(i, NEXT);
     const int h = linked ? links[2 * i] : partner(i, PREV);
     vf::bead_loads(mat, arrays, i, h, j, energy);
-    if (guard && j >= 0) check_strain(i, j);
+    if (guards && j >= 0) check_strain(i, j);
   }
 
   vf_lammps::reverse_comm(comm, this);

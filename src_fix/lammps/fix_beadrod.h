@@ -67,7 +67,6 @@ class FixBeadRod : public Fix {
   int nfibers;
   double rodmax, rodmin;                             // longest, shortest rest rod length
   bigint natoms_known, nbonds_known;                 // system size when topology was checked
-  int guard;              // evaluate() checks the guards (not in the time-step probes)
   int axis_wanted;        // a fluid-load fix asked for bead_axis: refresh it every step
   // rod partners (PREV, NEXT local indices) of the owned beads found by refresh_axes in
   // pre_force, used once by the same step's evaluate (links_ready), -1 without a rod
@@ -109,7 +108,7 @@ class FixBeadRod : public Fix {
   void restore_from_restart();
   bool check_topology();
   void grow_buffers(int nall);
-  void evaluate();
+  void evaluate(bool guards = false);    // guards: check the rods' strains (not in the probes)
   void compute();
   void check_timestep();
   void refresh_axes();

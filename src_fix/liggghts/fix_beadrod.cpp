@@ -127,7 +127,6 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   if (!e.missing.empty()) fail("Illegal " + e.missing + " command: missing argument(s)");
   if (!e.ok()) fail(e.message);
   mat = vf::FiberMaterial{opt.youngs, opt.shear, opt.tau, 1.0, 1.0, 1.0};
-  guard = 0;
   axis_wanted = 0;
 
   if (!atom->molecular)
@@ -219,8 +218,8 @@ void FixBeadRod::capture_rest_state()
   if (!why.empty()) capture_gathered(local);
 
   double bytes = (double) capture_peak, bytes_max = 0.0, t = MPI_Wtime() - start, t_max = 0.0;
-  MPI_Allreduce(&bytes, &bytes_max, 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&t, &t_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  bytes_max = vf_mpi::largest(world)(bytes);
+  t_max = vf_mpi::largest(world)(t);
   natoms_known = atom->natoms;
   nbonds_known = atom->nbonds;
   vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": rest state " +
@@ -372,14 +371,11 @@ void FixBeadRod::capture_gathered(const std::vector<int> &local)
   const std::vector<int64_t> allpairs = vf_mpi::allgather(world, pairs);
   Domain *dom = domain;
   const vf::MinimumImage min_image = [dom](double d[3]) { dom->minimum_image(d); };
-  const vf::FiberChains chains = vf::order_fibers(all, allpairs, min_image);
-  note_bytes(mine.capacity() * sizeof(vf::RestBead) + pairs.capacity() * sizeof(int64_t) +
-             all.capacity() * sizeof(vf::RestBead) + allpairs.capacity() * sizeof(int64_t) +
-             chains.bytes);
+  size_t bytes = 0;
+  const vf::FiberChains chains = vf::gathered_rows(all, allpairs, offset, local, opt.rest_straight,
+                                                   min_image, bead, bytes);
+  note_bytes(mine.capacity() * sizeof(vf::RestBead) + pairs.capacity() * sizeof(int64_t) + bytes);
   stop_on_failure(chains.failure);
-  for (size_t b = 0; b < local.size(); b++)
-    vf::pack_row(vf::rest_row(all, chains, offset + (int) b, opt.rest_straight, min_image),
-                 bead[local[b]]);
   nfibers = chains.nchains;
   rodmax = chains.rodmax;
   rodmin = chains.rodmin;
@@ -598,17 +594,15 @@ void FixBeadRod::grow_buffers(int nall)
 
 void FixBeadRod::compute()
 {
-  guard = 1;
   book.start_guards();
-  evaluate();
-  guard = 0;
+  evaluate(true);
   check_speed();
   vf::add_loads(fbuf, atom->mask, groupbit, atom->nlocal, atom->f, atom->torque);
 }
 
 // all loads of the fibers into fbuf (owned beads, after the reverse communication) and this
 // rank's elastic energies
-void FixBeadRod::evaluate()
+void FixBeadRod::evaluate(bool guards)
 {
   const int nall = atom->nlocal + atom->nghost;
   grow_buffers(nall);
@@ -621,7 +615,7 @@ void FixBeadRod::evaluate()
     if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
     const int j = partner(i, NEXT), h = partner(i, PREV);
     vf::bead_loads(mat, arrays, i, h, j, book.energy);
-    if (guard && j >= 0) check_strain(i, j);
+    if (guards && j >= 0) check_strain(i, j);
   }
   comm->reverse_comm_fix(this);
   book.energy_reduced = 0;

@@ -67,7 +67,6 @@ class FixBeadRod : public Fix {
   int nfibers;
   double rodmax, rodmin;
   bigint natoms_known, nbonds_known;
-  int guard;
   int axis_wanted;
   double **axis;
   double *carried;
@@ -87,7 +86,7 @@ class FixBeadRod : public Fix {
   bigint capture_base, capture_peak;    // memory of the rest-state capture on this rank
   bool check_topology();
   void grow_buffers(int nall);
-  void evaluate();
+  void evaluate(bool guards = false);    // guards: check the rods' strains (not in the probes)
   void compute();
   void check_timestep();
   void refresh_axes();
