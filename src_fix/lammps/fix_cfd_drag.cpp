@@ -18,6 +18,7 @@
 #include "utils.h"
 
 #include "bead_fluid.h"
+#include "vf_mpi_fluid.h"
 #include "vec3.h"
 
 #include <algorithm>
@@ -303,18 +304,13 @@ void FixCfdDrag::post_run()
 void FixCfdDrag::warn_range()
 {
   if (warned_hi && warned_lo) return;
-  struct { double v; int rank; } mine[2], all[2];
-  double key[2];
-  tally.range_keys(key);
-  for (int side = 0; side < 2; side++) mine[side] = {key[side], comm->me};
-  MPI_Allreduce(mine, all, 2, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  const bool hit[2] = {!warned_hi && all[0].v > 0.0, !warned_lo && all[1].v > -INFINITY};
+  const bool want[2] = {!warned_hi, !warned_lo};
+  bool hit[2];
+  double info[2][4];
+  vf_mpi::worst_out_of_range(world, tally, want, hit, info);
   for (int side = 0; side < 2; side++) {
     if (!hit[side]) continue;
-    double info[4];
-    for (int k = 0; k < 4; k++) info[k] = side == 0 ? tally.hi[k] : tally.lo[k];
-    MPI_Bcast(info, 4, MPI_DOUBLE, all[side].rank, world);
-    if (comm->me == 0) error->warning(FLERR, vf::range_warning(info, side == 0));
+    if (comm->me == 0) error->warning(FLERR, vf::range_warning(info[side], side == 0));
     if (side == 0) warned_hi = 1;
     else warned_lo = 1;
   }
@@ -462,9 +458,7 @@ void FixCfdDrag::fluid_loads(bool advance)
 double FixCfdDrag::compute_vector(int n)
 {
   if (!total_reduced) {
-    MPI_Allreduce(tally.total, total_all, 6, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(&tally.total[6], &total_all[6], 1, MPI_DOUBLE, MPI_MAX, world);
-    MPI_Allreduce(&tally.total[7], &total_all[7], 1, MPI_DOUBLE, MPI_MIN, world);
+    vf_mpi::fluid_totals(world, tally, total_all);
     total_reduced = 1;
   }
   return total_all[n];
