@@ -37,6 +37,8 @@
 #include "utils.h"
 
 #include "vec3.h"
+#include "wall_pass.h"
+#include "../mpi/vf_mpi_wall.h"
 
 #include <algorithm>
 #include <cmath>
@@ -63,6 +65,19 @@ bool is_stl(const std::string &s)
   return e == ".stl";
 }
 }    // namespace
+
+// the rod passes' engine side (vf::WallEngine): comm, the maximum over the ranks, partners
+class FixWallMesh::Engine : public vf::WallEngine {
+ public:
+  explicit Engine(FixWallMesh *f) : fix(f) {}
+  void forward() override { vf_lammps::forward_comm(fix->comm, fix); }
+  void reverse() override { vf_lammps::reverse_comm(fix->comm, fix); }
+  int max_all(int n) override { return vf_mpi::max_all(fix->world, fix->comm->nprocs, n); }
+  int partner(int i, int m) override { return fix->partner(i, m); }
+
+ private:
+  FixWallMesh *fix;
+};
 
 /* ---------------------------------------------------------------------- */
 
@@ -328,31 +343,11 @@ void FixWallMesh::build_index()
 
 void FixWallMesh::check_start()
 {
-  double **x = atom->x;
-  const int nlocal = atom->nlocal;
-  double bad = 1e300, info[6] = {0, 0, 0, 0, 0, 0};    // x y z distance radius kind
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    if (vimpact[i] > 0.0) continue;    // in a hertz contact (a later run, or a restart)
-    const double R = atom->radius[i];
-    double d;
-    int k;
-    const int kind = walls.start_state(x[i], R, rmax, d, k);
-    if (kind && (double) atom->tag[i] < bad) {
-      bad = (double) atom->tag[i];
-      info[0] = x[i][0]; info[1] = x[i][1]; info[2] = x[i][2];
-      info[3] = d; info[4] = R; info[5] = kind + 10.0 * walls.triangles()[k].wall;
-    }
-  }
-  double badall;
-  MPI_Allreduce(&bad, &badall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (badall == 1e300) return;
-  double mine[6] = {0, 0, 0, 0, 0, 0}, all[6];
-  if (bad == badall) std::copy(info, info + 6, mine);
-  MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
-  const int kind = (int) std::lround(all[5]) % 10, wall = (int) std::lround(all[5]) / 10;
-  error->all(FLERR, vf::bead_start_error(kind, (long long) badall, all, contacts.files[wall],
-                                         all[3], all[4]));
+  Report report(error);
+  const vf::StartBad bad = pass(report).bead_start_scan(rmax);
+  double tag, all[6];
+  if (vf_mpi::first_bad(world, bad, 6, tag, all))
+    error->all(FLERR, vf::bead_start_message(contacts, tag, all));
 }
 
 /* ----------------------------------------------------------------------
@@ -362,36 +357,17 @@ void FixWallMesh::check_start()
 
 void FixWallMesh::check_rods_start()
 {
-  double **x = atom->x;
-  const tagint *tag = atom->tag;
-  double bad = 1e300, info[4] = {0, 0, 0, 0};    // other bead, distance, radius, wall
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;
-      const tagint tj = atom->bond_atom[i][m];
-      if (!force->newton_bond && tag[i] > tj) continue;
-      int j = atom->map(tj);
-      if (j < 0) continue;    // reported by the first step
-      j = domain->closest_image(i, j);
-      if (!(atom->mask[j] & groupbit)) continue;
-      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
-      double d;
-      int t;
-      if (walls.rod_starts_across(x[i], x[j], R, d, t) && (double) tag[i] < bad) {
-        bad = (double) tag[i];
-        info[0] = (double) tj; info[1] = d; info[2] = R; info[3] = walls.triangles()[t].wall;
-      }
-    }
-  }
-  double badall;
-  MPI_Allreduce(&bad, &badall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (badall == 1e300) return;
-  double mine[4] = {0, 0, 0, 0}, all[4];
-  if (bad == badall) std::copy(info, info + 4, mine);
-  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  error->all(FLERR, vf::rod_start_error((long long) badall, std::lround(all[0]),
-                                       contacts.files[(int) std::lround(all[3])], all[1], all[2]));
+  Report report(error);
+  const vf::StartBad bad = pass(report).rod_start_scan([this](int i, int m) {
+    if (atom->bond_type[i][m] <= 0) return -1;
+    const tagint tj = atom->bond_atom[i][m];
+    if (!force->newton_bond && atom->tag[i] > tj) return -1;
+    const int j = atom->map(tj);
+    return j < 0 ? -1 : domain->closest_image(i, j);    // missing: reported by the first step
+  });
+  double tag, all[4];
+  if (vf_mpi::first_bad(world, bad, 4, tag, all))
+    error->all(FLERR, vf::rod_start_message(contacts, tag, all));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -399,10 +375,10 @@ void FixWallMesh::check_rods_start()
 void FixWallMesh::setup(int /*vflag*/)
 {
   if (!index_built) build_index();
-  // search cache: the bead diameter as skin (lists rebuilt every ~100 steps at 6.5 m/s in the
-  // nozzle scene); emptied, as the group's beads or their bonds may have changed between runs
-  walls.skin = 2.0 * rmax;
-  for (int i = 0; i < atom->nlocal; i++) clear_caches(i);
+  {
+    Report report(error);
+    pass(report).begin_run(rmax);
+  }
   // moving walls: the checks and the contact forces in the wall's current pose
   const bool frame = motion.moving() && (startcheck || hertz());
   if (frame) instant_to_body(wall_time);
@@ -418,40 +394,23 @@ void FixWallMesh::setup(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
-   swept-sphere contact over the step (seed eq. 33-40 at each impact)
+   swept-sphere contact over the step (seed eq. 33-40 at each impact; vf::WallPass)
 ------------------------------------------------------------------------- */
 
 void FixWallMesh::post_integrate()
 {
-  double **x = atom->x, **v = atom->v;
-  const int nlocal = atom->nlocal;
-  const double dt = update->dt;
   // the wall's time: accumulated step by step (reset_timestep and a changed dt keep it)
   const double t0 = wall_time;
-  wall_time += dt;
+  wall_time += update->dt;
   if (motion.moving()) step_to_body(t0, wall_time);
   grow_rod_buffers();
-  if (rods_active)
-    for (int i = 0; i < nlocal; i++) rodmoved[i] = 0.0;
-
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    double p0[3], d[3];
-    vf::scale3(dt, v[i], d);
-    vf::sub3(x[i], d, p0);    // start of the step: nve/sphere moved the bead by dt v
-    // fast path: the nearest triangle of the bead's list is out of reach of the whole step
-    if (walls.step_is_free(bead_cache(i), p0, x[i], d, atom->radius[i])) {
-      vf::add3(p0, d, x[i]);    // as the sweep: the end of the free step from p0
-      travel[i] += std::sqrt(vf::dot3(d, d));
-      if (rods_active) {
-        vf::copy3(p0, xleg[i]);
-        legtau[i] = 1.0;
-      }
-      continue;
-    }
-    sweep_bead(i, p0, 1.0);
+  Report report(error);
+  vf::WallPass p = pass(report);
+  p.sweep_beads();
+  if (rods_active) {
+    Engine engine(this);
+    p.rod_contacts(engine, rodlist);
   }
-  if (rods_active) rod_contacts();
   if (motion.moving()) step_to_world(wall_time);
   if (hertz()) stop_on_hertz_error();
 }
@@ -474,55 +433,12 @@ void FixWallMesh::grow_rod_buffers()
 }
 
 /* ----------------------------------------------------------------------
-   true if the rod of bond slot m of bead i (to bead j, radius R) cannot touch a rod edge in
-   this step (vf::WallSweep::rod_far, with the rod's cached clearance)
+   rod-wall contact (vf::WallPass::rod_contacts, docs/fix_wall_mesh.md): rods come from the
+   bond topology: the rank that owns the bead storing the bond (newton_bond on; off: the bead
+   of lower ID) handles it, the other bead may be a ghost. The engine's part: the partner
+   lookup, forward and reverse comm and the maximum over the ranks (FixWallMesh::Engine).
 ------------------------------------------------------------------------- */
 
-bool FixWallMesh::rod_far(int i, int m, int j, double R)
-{
-  if (!usecache || m >= RCSLOTS) return false;
-  return walls.rod_far(&rodclear[i][m * NRC], xleg[i], atom->x[i], xleg[j], atom->x[j], travel[i],
-                       travel[j], (double) atom->tag[j], R);
-}
-
-/* ----------------------------------------------------------------------
-   one bead from p0 over the fraction tau of the step with its velocity, impacts on the way;
-   sets x and (rods) the start and fraction of the last straight leg
-------------------------------------------------------------------------- */
-
-void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
-{
-  // per impact: the counts, the hertz contact bookkeeping and the tallied impulse
-  Report report(error);
-  const vf::ContactBead cb = bead(i);
-  vf::BeadImpacts hooks(contacts, walls, cb, update->dt, pose(), report);
-  vf::SweepBead b{atom->x[i], atom->v[i], atom->omega[i], atom->radius[i], atom->rmass[i],
-                  &travel[i], contacts.yield_velocity(atom->radius[i], atom->rmass[i]),
-                  motion.rotating() ? fsave[i] : nullptr};
-  const vf::WallStep turn = vf::turning_step(motion, step_t0, frame_R);
-  vf::BeadCache bc = bead_cache(i);
-  tau = walls.sweep(b, bc, p0, tau, update->dt, motion.rotating() ? &turn : nullptr, hooks);
-  if (rods_active) {
-    vf::copy3(p0, xleg[i]);
-    legtau[i] = tau;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   rod-wall contact: a capsule of radius min(R_i, R_j) (hertz: times core) per rod against
-   the triangle edges, which is where a rod touches a wall between its beads (against a face
-   the nearest point of a straight rod is a bead). Each rod's axis is swept over the beads'
-   last straight legs; at the first touch that approaches the wall at a point inside the rod
-   the rod impact (vf::rod_impact) changes both beads, which go back to their poses at the touch
-   and travel the rest of their legs with the new velocities (swept again as beads).
-   Rods come from the bond topology: the rank that owns the bead storing the bond (newton_bond
-   on; off: the bead of lower ID) handles it, the other bead may be a ghost. So that no bead
-   gets two rod impulses computed from the same state, the rods are done in two colours (the
-   parity of the lower bead ID: neighbouring rods of a fiber numbered along its length differ)
-   and the changes of each colour's rods go to the beads' owners (reverse comm) before the next
-   colour starts; the two colours are done twice, for a second touch within the step. The
-   result does not depend on the number of ranks.
-------------------------------------------------------------------------- */
 
 // the rod of bond m of owned bead i if this rank handles it: its other bead, else -1
 int FixWallMesh::partner(int i, int m)
@@ -539,69 +455,6 @@ int FixWallMesh::partner(int i, int m)
   // without periodicity j is the only copy
   if (domain->xperiodic || domain->yperiodic || domain->zperiodic) j = domain->closest_image(i, j);
   return (atom->mask[j] & groupbit) ? j : -1;
-}
-
-void FixWallMesh::rod_contacts()
-{
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  const int *mask = atom->mask;
-  // first, whether any rod can reach a rod edge in this step at all (rod_far): if none can,
-  // the passes below would find no touch
-  vf_lammps::forward_comm(comm, this);
-  rodlist.clear();    // the rods this rank handles: bead i, bead j, bond slot m, colour, near
-  int near = 0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      const int j = partner(i, m);
-      if (j < 0) continue;
-      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
-      const int isnear = rod_far(i, m, j, R) ? 0 : 1;
-      near |= isnear;
-      rodlist.push_back({i, j, m, (int) (std::min(tag[i], atom->bond_atom[i][m]) % 2), isnear});
-    }
-  }
-  int anynear = near;
-  if (comm->nprocs > 1) MPI_Allreduce(&near, &anynear, 1, MPI_INT, MPI_MAX, world);
-  if (!anynear) return;
-
-  int nmoved = 0;    // beads changed by rod impacts in the first round, on this rank
-  for (int pass = 0; pass < 4; pass++) {
-    if (pass == 2) {
-      // no rod impact anywhere in the first round: the second would find none either
-      int any = nmoved;
-      if (comm->nprocs > 1) MPI_Allreduce(&nmoved, &any, 1, MPI_INT, MPI_MAX, world);
-      if (any == 0) break;
-    }
-    if (pass > 0) vf_lammps::forward_comm(comm, this);    // pass 0: the ghosts are current from above
-    const int nall = nlocal + atom->nghost;
-    if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
-    // second round: only rods a first-round impact changed (the others would repeat it)
-    for (const auto &rod : rodlist)
-      if (vf::rod_in_pass(rod, pass, rodmoved)) rod_one(rod.i, rod.j, rod.m);
-    vf_lammps::reverse_comm(comm, this);
-    for (int i = 0; i < nlocal; i++) {
-      double p0[3], tau;
-      if (!vf::rod_changes(dbuf[i], xleg[i], atom->v[i], atom->omega[i], p0, tau)) continue;
-      nmoved++;
-      rodmoved[i] = 1.0;
-      sweep_bead(i, p0, tau);
-    }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   the rod from bead i (owned) to bead j (owned or ghost): first approaching touch, impulse
-   into dbuf; returns 1 if there was one
-------------------------------------------------------------------------- */
-
-int FixWallMesh::rod_one(int i, int j, int m)
-{
-  if (rod_far(i, m, j, contacts.rod_radius(atom->radius[i], atom->radius[j]))) return 0;
-  Report report(error);
-  return contacts.rod_touch(walls, bead(i), bead(j), rodstate[i], update->dt, pose(), report) ? 1
-                                                                                               : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -685,19 +538,7 @@ void FixWallMesh::stop_on_hertz_error()
 {
   std::string msg;
   msg.swap(contacts.hertz_error);    // a later run starts clean
-  if (comm->nprocs == 1) {
-    if (!msg.empty()) error->all(FLERR, msg);
-    return;
-  }
-  const int mine = msg.empty() ? comm->nprocs : comm->me;
-  int first;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
-  if (first == comm->nprocs) return;
-  int len = (int) msg.size();
-  MPI_Bcast(&len, 1, MPI_INT, first, world);
-  msg.resize(len);
-  MPI_Bcast(&msg[0], len, MPI_CHAR, first, world);
-  error->all(FLERR, msg);
+  if (vf_mpi::first_message(world, comm->me, comm->nprocs, msg)) error->all(FLERR, msg);
 }
 
 /* ----------------------------------------------------------------------
@@ -710,19 +551,22 @@ void FixWallMesh::stop_on_hertz_error()
 void FixWallMesh::contact_forces(int setup)
 {
   Report report(error);
-  const double step = (double) update->ntimestep;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit)
-      contacts.bead_force(walls, bead(i), setup, step, update->dt, pose(), report);
+  pass(report).bead_forces(setup != 0, (double) update->ntimestep);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the core's view of this call (vf::WallPass): the atom arrays and per-atom rows
+------------------------------------------------------------------------- */
 
-vf::ContactBead FixWallMesh::bead(int i)
+vf::WallPass FixWallMesh::pass(vf::WallReport &report)
 {
-  const vf::BeadArrays a{atom->x, atom->v, atom->omega, atom->f, atom->torque, atom->radius,
-                         atom->rmass, vimpact, fcache, xleg, legtau, dbuf};
-  return a.bead(i, (long long) atom->tag[i]);
+  const vf::WallAtoms a{{atom->x, atom->v, atom->omega, atom->f, atom->torque, atom->radius,
+                         atom->rmass, vimpact, fcache, xleg, legtau, dbuf},
+                        atom->tag, atom->mask, groupbit, atom->nlocal,
+                        atom->nlocal + atom->nghost, atom->num_bond, travel, ccount, clist,
+                        cdist, cref, rodclear, rodstate, rodmoved, fsave};
+  return {contacts, walls, motion, frame_R, step_t0, update->dt, rods_active != 0,
+          usecache != 0, report, a};
 }
 
 /* ----------------------------------------------------------------------
@@ -736,33 +580,9 @@ vf::ContactBead FixWallMesh::bead(int i)
 void FixWallMesh::rod_forces(int setup)
 {
   grow_rod_buffers();
-  const int nlocal = atom->nlocal;
-  const double step = (double) update->ntimestep;
-  // post_integrate's legs are over; forward comm carries the ghosts' velocities and spins
-  for (int i = 0; i < nlocal; i++) {
-    legtau[i] = rodmoved[i] = 0.0;
-    vf::copy3(atom->x[i], xleg[i]);
-  }
-  vf_lammps::forward_comm(comm, this);
-  const int nall = nlocal + atom->nghost;
-  if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
   Report report(error);
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    int seen[RSLOTS] = {0, 0};
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      const int j = partner(i, m);
-      if (j >= 0)
-        contacts.rod_force(walls, bead(i), bead(j), rodstate[i], seen, setup, step, update->dt,
-                           pose(), report);
-    }
-    vf::rod_slots_end(rodstate[i], seen);
-  }
-  vf_lammps::reverse_comm(comm, this);
-  for (int i = 0; i < nlocal; i++) {
-    vf::add3(atom->f[i], &dbuf[i][vf::DPX], atom->f[i]);
-    vf::add3(atom->torque[i], &dbuf[i][vf::DVX], atom->torque[i]);
-  }
+  Engine engine(this);
+  pass(report).rod_forces(engine, setup != 0, (double) update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -841,8 +661,7 @@ void FixWallMesh::grow_arrays(int nmax)
 
 void FixWallMesh::clear_caches(int i)
 {
-  ccount[i] = -1;
-  for (int k = 0; k < RCSLOTS; k++) rodclear[i][k * NRC + vf::WallSweep::RCTAG] = 0.0;
+  vf::clear_bead_caches(ccount[i], rodclear[i]);
 }
 
 void FixWallMesh::copy_arrays(int i, int j, int)

@@ -14,6 +14,7 @@
 #include "trimesh.h"
 #include "wall_contact.h"
 #include "wall_motion.h"
+#include "wall_pass.h"
 #include "wall_sweep.h"
 
 #include <array>
@@ -93,7 +94,7 @@ class FixWallMesh : public Fix {
   // vf::WallSweep::RodClear row
   static constexpr int KMAX = vf::BeadCache::KMAX;
   static constexpr int NRC = vf::WallSweep::ROD_CLEAR;
-  static constexpr int RCSLOTS = 2;
+  static constexpr int RCSLOTS = vf::ROD_CLEAR_SLOTS;
   int usecache;    // cache yes|no
   int nmax_c;
   int *ccount;
@@ -101,24 +102,20 @@ class FixWallMesh : public Fix {
   double **cdist, **cref, **rodclear;
   double *travel;    // per bead: path length swept so far (rods: how far a rod can have moved)
   std::vector<vf::HandledRod> rodlist;    // rod_contacts: the rods this rank handles
-  vf::BeadCache bead_cache(int i) { return {&ccount[i], clist[i], cdist[i], cref[i]}; }
-  bool rod_far(int i, int m, int j, double R);
   void clear_caches(int i);
 
   void grow_rod_buffers();
+  class Engine;    // the rod passes' communication and partner lookup (vf::WallEngine)
   int partner(int i, int m);
   void rod_forces(int setup);
-  void sweep_bead(int i, double p0[3], double tau);
-  void rod_contacts();
-  int rod_one(int i, int j, int m);
   void check_rods_start();
   void build_index();
   void check_start();
   void contact_forces(int setup);
   void stop_on_hertz_error();
   void sum_tallies();    // contacts.sum: the ranks' tallies
-  // the contact code's view of bead i (vf::BeadArrays)
-  vf::ContactBead bead(int i);
+  // the core's view of this call's atoms and per-atom rows (the arrays may move between calls)
+  vf::WallPass pass(vf::WallReport &report);
 
   // moving walls (keyword move): the mesh and the search caches stay in the wall's body frame
   // (its pose at time 0); the beads are taken into it for each sweep and force evaluation

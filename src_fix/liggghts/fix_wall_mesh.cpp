@@ -24,6 +24,8 @@
 #include "update.h"
 
 #include "vec3.h"
+#include "wall_pass.h"
+#include "../mpi/vf_mpi_wall.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +56,19 @@ bool is_stl(const std::string &s)
   return e == ".stl";
 }
 }    // namespace
+
+// the rod passes' engine side (vf::WallEngine): comm, the maximum over the ranks, partners
+class FixWallMesh::Engine : public vf::WallEngine {
+ public:
+  explicit Engine(FixWallMesh *f) : fix(f) {}
+  void forward() { fix->comm->forward_comm_fix(fix); }
+  void reverse() { fix->comm->reverse_comm_fix(fix); }
+  int max_all(int n) { return vf_mpi::max_all(fix->world, fix->comm->nprocs, n); }
+  int partner(int i, int m) { return fix->partner(i, m); }
+
+ private:
+  FixWallMesh *fix;
+};
 
 /* ---------------------------------------------------------------------- */
 
@@ -303,64 +318,26 @@ void FixWallMesh::build_index()
 
 void FixWallMesh::check_start()
 {
-  double **x = atom->x;
-  double bad = 1e300, info[6] = {0, 0, 0, 0, 0, 0};    // x y z distance radius kind
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    if (vimpact[i] > 0.0) continue;    // in a hertz contact (a later run)
-    const double R = atom->radius[i];
-    double d;
-    int k;
-    const int kind = walls.start_state(x[i], R, rmax, d, k);
-    if (kind && (double) atom->tag[i] < bad) {
-      bad = (double) atom->tag[i];
-      info[0] = x[i][0]; info[1] = x[i][1]; info[2] = x[i][2];
-      info[3] = d; info[4] = R; info[5] = kind + 10.0 * walls.triangles()[k].wall;
-    }
-  }
-  double badall;
-  MPI_Allreduce(&bad, &badall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (badall == 1e300) return;
-  double mine[6] = {0, 0, 0, 0, 0, 0}, all[6];
-  if (bad == badall) std::copy(info, info + 6, mine);
-  MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
-  const int kind = (int) std::lround(all[5]) % 10, wall = (int) std::lround(all[5]) / 10;
-  vf_liggghts::all(lmp, FLERR, vf::bead_start_error(kind, (long long) badall, all,
-                                                    contacts.files[wall], all[3], all[4]));
+  Report report(lmp);
+  const vf::StartBad bad = pass(report).bead_start_scan(rmax);
+  double tag, all[6];
+  if (vf_mpi::first_bad(world, bad, 6, tag, all))
+    vf_liggghts::all(lmp, FLERR, vf::bead_start_message(contacts, tag, all));
 }
 
 void FixWallMesh::check_rods_start()
 {
-  double **x = atom->x;
-  double bad = 1e300, info[4] = {0, 0, 0, 0};    // other bead, distance, radius, wall
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;
-      const int tj = atom->bond_atom[i][m];
-      if (!force->newton_bond && atom->tag[i] > tj) continue;
-      int j = atom->map(tj);
-      if (j < 0) continue;    // reported by the first step
-      j = domain->closest_image(i, j);
-      if (!(atom->mask[j] & groupbit)) continue;
-      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
-      double d;
-      int t;
-      if (walls.rod_starts_across(x[i], x[j], R, d, t) && (double) atom->tag[i] < bad) {
-        bad = (double) atom->tag[i];
-        info[0] = (double) tj; info[1] = d; info[2] = R; info[3] = walls.triangles()[t].wall;
-      }
-    }
-  }
-  double badall;
-  MPI_Allreduce(&bad, &badall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (badall == 1e300) return;
-  double mine[4] = {0, 0, 0, 0}, all[4];
-  if (bad == badall) std::copy(info, info + 4, mine);
-  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  vf_liggghts::all(lmp, FLERR, vf::rod_start_error((long long) badall, std::lround(all[0]),
-                                                   contacts.files[(int) std::lround(all[3])],
-                                                   all[1], all[2]));
+  Report report(lmp);
+  const vf::StartBad bad = pass(report).rod_start_scan([this](int i, int m) {
+    if (atom->bond_type[i][m] <= 0) return -1;
+    const int tj = atom->bond_atom[i][m];
+    if (!force->newton_bond && atom->tag[i] > tj) return -1;
+    const int j = atom->map(tj);
+    return j < 0 ? -1 : domain->closest_image(i, j);    // missing: reported by the first step
+  });
+  double tag, all[4];
+  if (vf_mpi::first_bad(world, bad, 4, tag, all))
+    vf_liggghts::all(lmp, FLERR, vf::rod_start_message(contacts, tag, all));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -369,8 +346,10 @@ void FixWallMesh::setup(int /*vflag*/)
 {
   keep_rows = 0;
   if (!index_built) build_index();
-  walls.skin = 2.0 * rmax;
-  for (int i = 0; i < atom->nlocal; i++) clear_caches(i);
+  {
+    Report report(lmp);
+    pass(report).begin_run(rmax);
+  }
   const bool frame = motion.moving() && (startcheck || hertz());
   if (frame) instant_to_body(wall_time);
   if (startcheck) check_start();
@@ -384,53 +363,33 @@ void FixWallMesh::setup(int /*vflag*/)
   if (hertz()) stop_on_hertz_error();
 }
 
+// the sweeps of the step (vf::WallPass), then the rods'
 void FixWallMesh::post_integrate()
 {
-  double **x = atom->x, **v = atom->v;
-  const int nlocal = atom->nlocal;
-  const double dt = update->dt;
   const double t0 = wall_time;
-  wall_time += dt;
+  wall_time += update->dt;
   if (motion.moving()) step_to_body(t0, wall_time);
   grow_rod_buffers();
-  if (rods_active)
-    for (int i = 0; i < nlocal; i++) rodmoved[i] = 0.0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    double p0[3], d[3];
-    vf::scale3(dt, v[i], d);
-    vf::sub3(x[i], d, p0);    // start of the step: nve/sphere moved the bead by dt v
-    if (walls.step_is_free(bead_cache(i), p0, x[i], d, atom->radius[i])) {
-      vf::add3(p0, d, x[i]);
-      travel[i] += std::sqrt(vf::dot3(d, d));
-      if (rods_active) {
-        vf::copy3(p0, xleg[i]);
-        legtau[i] = 1.0;
-      }
-      continue;
-    }
-    sweep_bead(i, p0, 1.0);
+  Report report(lmp);
+  vf::WallPass p = pass(report);
+  p.sweep_beads();
+  if (rods_active) {
+    Engine engine(this);
+    p.rod_contacts(engine, rodlist);
   }
-  if (rods_active) rod_contacts();
   if (motion.moving()) step_to_world(wall_time);
   if (hertz()) stop_on_hertz_error();
 }
 
-void FixWallMesh::sweep_bead(int i, double p0[3], double tau)
+vf::WallPass FixWallMesh::pass(vf::WallReport &report)
 {
-  Report report(lmp);
-  const vf::ContactBead cb = bead(i);
-  vf::BeadImpacts hooks(contacts, walls, cb, update->dt, pose(), report);
-  vf::SweepBead b = {atom->x[i], atom->v[i], atom->omega[i], atom->radius[i], atom->rmass[i],
-                     &travel[i], contacts.yield_velocity(atom->radius[i], atom->rmass[i]),
-                     motion.rotating() ? fsave[i] : NULL};
-  const vf::WallStep turn = vf::turning_step(motion, step_t0, frame_R);
-  vf::BeadCache bc = bead_cache(i);
-  tau = walls.sweep(b, bc, p0, tau, update->dt, motion.rotating() ? &turn : NULL, hooks);
-  if (rods_active) {
-    vf::copy3(p0, xleg[i]);
-    legtau[i] = tau;
-  }
+  const vf::WallAtoms a = {{atom->x, atom->v, atom->omega, atom->f, atom->torque, atom->radius,
+                            atom->rmass, vimpact, fcache, xleg, legtau, dbuf},
+                           atom->tag, atom->mask, groupbit, atom->nlocal,
+                           atom->nlocal + atom->nghost, atom->num_bond, travel, ccount, clist,
+                           cdist, cref, rodclear, rodstate, rodmoved, fsave};
+  return {contacts, walls, motion, frame_R, step_t0, update->dt, rods_active != 0,
+          usecache != 0, report, a};
 }
 
 /* ----------------------------------------------------------------------
@@ -467,69 +426,6 @@ int FixWallMesh::partner(int i, int m)
                      "communicate single cutoff beyond the longest rod");
   j = domain->closest_image(i, j);
   return (atom->mask[j] & groupbit) ? j : -1;
-}
-
-bool FixWallMesh::rod_far(int i, int m, int j, double R)
-{
-  if (!usecache || m >= RCSLOTS) return false;
-  return walls.rod_far(&rodclear[i][m * NRC], xleg[i], atom->x[i], xleg[j], atom->x[j], travel[i],
-                       travel[j], (double) atom->tag[j], R);
-}
-
-void FixWallMesh::rod_contacts()
-{
-  const int nlocal = atom->nlocal;
-  comm->forward_comm_fix(this);
-  rodlist.clear();
-  int near = 0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      const int j = partner(i, m);
-      if (j < 0) continue;
-      const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
-      const int isnear = rod_far(i, m, j, R) ? 0 : 1;
-      near |= isnear;
-      const vf::HandledRod rod = {i, j, m, std::min(atom->tag[i], atom->bond_atom[i][m]) % 2, isnear};
-      rodlist.push_back(rod);
-    }
-  }
-  int anynear = near;
-  if (comm->nprocs > 1) MPI_Allreduce(&near, &anynear, 1, MPI_INT, MPI_MAX, world);
-  if (!anynear) return;
-
-  int nmoved = 0;
-  for (int pass = 0; pass < 4; pass++) {
-    if (pass == 2) {
-      int any = nmoved;
-      if (comm->nprocs > 1) MPI_Allreduce(&nmoved, &any, 1, MPI_INT, MPI_MAX, world);
-      if (any == 0) break;
-    }
-    if (pass > 0) comm->forward_comm_fix(this);
-    const int nall = nlocal + atom->nghost;
-    if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
-    for (size_t r = 0; r < rodlist.size(); r++)
-      if (vf::rod_in_pass(rodlist[r], pass, rodmoved))
-        rod_one(rodlist[r].i, rodlist[r].j, rodlist[r].m);
-    comm->reverse_comm_fix(this);
-    for (int i = 0; i < nlocal; i++) {
-      double p0[3], tau;
-      if (!vf::rod_changes(dbuf[i], xleg[i], atom->v[i], atom->omega[i], p0, tau)) continue;
-      nmoved++;    // a rod touched it: the rest of its leg with the new velocity
-      rodmoved[i] = 1.0;
-      sweep_bead(i, p0, tau);
-    }
-  }
-}
-
-int FixWallMesh::rod_one(int i, int j, int m)
-{
-  const double R = contacts.rod_radius(atom->radius[i], atom->radius[j]);
-  if (rod_far(i, m, j, R)) return 0;
-  Report report(lmp);
-  const bool touched =
-      contacts.rod_touch(walls, bead(i), bead(j), rodstate[i], update->dt, pose(), report);
-  return touched ? 1 : 0;
 }
 
 int FixWallMesh::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
@@ -600,19 +496,7 @@ void FixWallMesh::stop_on_hertz_error()
 {
   std::string msg;
   msg.swap(contacts.hertz_error);
-  if (comm->nprocs == 1) {
-    if (!msg.empty()) vf_liggghts::all(lmp, FLERR, msg);
-    return;
-  }
-  const int mine = msg.empty() ? comm->nprocs : comm->me;
-  int first;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
-  if (first == comm->nprocs) return;
-  int len = (int) msg.size();
-  MPI_Bcast(&len, 1, MPI_INT, first, world);
-  msg.resize(len);
-  MPI_Bcast(&msg[0], len, MPI_CHAR, first, world);
-  vf_liggghts::all(lmp, FLERR, msg);
+  if (vf_mpi::first_message(world, comm->me, comm->nprocs, msg)) vf_liggghts::all(lmp, FLERR, msg);
 }
 
 /* ----------------------------------------------------------------------
@@ -623,49 +507,16 @@ void FixWallMesh::stop_on_hertz_error()
 void FixWallMesh::contact_forces(int setup)
 {
   Report report(lmp);
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    contacts.bead_force(walls, bead(i), setup, (double) update->ntimestep, update->dt, pose(),
-                        report);
-  }
-}
-
-vf::ContactBead FixWallMesh::bead(int i)
-{
-  const vf::BeadArrays arrays = {atom->x, atom->v, atom->omega, atom->f, atom->torque,
-                                 atom->radius, atom->rmass, vimpact, fcache, xleg, legtau, dbuf};
-  return arrays.bead(i, atom->tag[i]);
+  pass(report).bead_forces(setup != 0, (double) update->ntimestep);
 }
 
 // hertz rod-edge contacts (vf::WallContacts::rod_force), the ghosts' shares by reverse comm
 void FixWallMesh::rod_forces(int setup)
 {
   grow_rod_buffers();
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nlocal; i++) {
-    legtau[i] = rodmoved[i] = 0.0;
-    vf::copy3(atom->x[i], xleg[i]);
-  }
-  comm->forward_comm_fix(this);
-  if (nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * NDBUF * nall);
   Report report(lmp);
-  const double step = (double) update->ntimestep;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    int seen[vf::ROD_SLOTS] = {0, 0};
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      const int j = partner(i, m);
-      if (j < 0) continue;
-      contacts.rod_force(walls, bead(i), bead(j), rodstate[i], seen, setup, step, update->dt,
-                         pose(), report);
-    }
-    vf::rod_slots_end(rodstate[i], seen);
-  }
-  comm->reverse_comm_fix(this);
-  for (int i = 0; i < nlocal; i++) {
-    vf::add3(atom->f[i], dbuf[i] + vf::DPX, atom->f[i]);
-    vf::add3(atom->torque[i], dbuf[i] + vf::DVX, atom->torque[i]);
-  }
+  Engine engine(this);
+  pass(report).rod_forces(engine, setup != 0, (double) update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -781,8 +632,7 @@ void FixWallMesh::grow_arrays(int n)
 
 void FixWallMesh::clear_caches(int i)
 {
-  ccount[i] = -1;
-  for (int k = 0; k < RCSLOTS; k++) rodclear[i][k * NRC + vf::WallSweep::RCTAG] = 0.0;
+  vf::clear_bead_caches(ccount[i], rodclear[i]);
 }
 
 void FixWallMesh::copy_arrays(int i, int j, int /*delflag*/)

@@ -17,6 +17,7 @@
 #include "trimesh.h"
 #include "wall_contact.h"
 #include "wall_motion.h"
+#include "wall_pass.h"
 #include "wall_sweep.h"
 
 #include <array>
@@ -73,24 +74,22 @@ class FixWallMesh : public Fix {
   double *vimpact, **fcache;
   int *ccount, **clist;
   double **cdist, **cref, *travel, **fsave;
-  vf::BeadCache bead_cache(int i) { return {&ccount[i], clist[i], cdist[i], cref[i]}; }
   void clear_caches(int i);
 
   // rods, per owned and ghost bead: the last straight leg (xleg, legtau), the rod pass's
   // changes (dbuf), changed by a rod impact (rodmoved); hertz rod states and rod clearances
   // per handling bead (vf::RodChangeRow, vf::RodContactRow)
   static constexpr int NDBUF = vf::ROD_CHANGE_ROW, NRS = vf::ROD_CONTACT_ROW;
-  static constexpr int RSLOTS = vf::ROD_SLOTS, RCSLOTS = 2, NRC = vf::WallSweep::ROD_CLEAR;
+  static constexpr int RSLOTS = vf::ROD_SLOTS, RCSLOTS = vf::ROD_CLEAR_SLOTS, NRC = vf::WallSweep::ROD_CLEAR;
   int nmax_rod;
   double **xleg, *legtau, **dbuf, *rodmoved, **rodstate, **rodclear;
   std::vector<vf::HandledRod> rodlist;
   void grow_rod_buffers();
+  class Engine;    // the rod passes' communication and partner lookup (vf::WallEngine)
   int partner(int i, int m);
-  bool rod_far(int i, int m, int j, double R);
-  void rod_contacts();
-  int rod_one(int i, int j, int m);
   void rod_forces(int setup);
-  vf::ContactBead bead(int i);    // the contact code's view of bead i
+  // the core's view of this call's atoms and per-atom rows (the arrays may move between calls)
+  vf::WallPass pass(vf::WallReport &report);
 
   // moving walls (keyword move): the beads are taken into the wall's body frame and back
   vf::WallMotion motion;
@@ -100,7 +99,6 @@ class FixWallMesh : public Fix {
   void build_index();
   void check_start();
   void check_rods_start();
-  void sweep_bead(int i, double p0[3], double tau);
   void contact_forces(int setup);
   void stop_on_hertz_error();
   void sum_tallies();    // contacts.sum: the ranks' tallies

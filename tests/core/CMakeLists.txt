@@ -2,7 +2,7 @@
 # Every test carries the label `core`; with VF_SANITIZE also `sanitize`.
 set(VF_CORE_TESTS test_beadrod test_fluid_drag test_registries test_impact test_stability
   test_field_dispersion test_trimesh test_orientation test_wall_motion test_rest_state
-  test_bead_fluid test_wall_sweep test_rest_exchange test_wall_contact)
+  test_bead_fluid test_wall_sweep test_rest_exchange test_wall_contact test_wall_pass)
 foreach(t ${VF_CORE_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE vortexfiber_core)
