@@ -108,9 +108,10 @@ void WallPass::rod_contacts(WallEngine &e, std::vector<HandledRod> &list)
     if (pass == 2 && e.max_all(nmoved) == 0) break;
     if (pass > 0) e.forward();    // pass 0: the ghosts are current from above
     if (atoms.nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * ROD_CHANGE_ROW * atoms.nall);
-    // second round: only rods a first-round impact changed (the others would repeat it)
+    // second round: only rods a first-round impact changed (the others would repeat it); in
+    // pass 0 no bead has changed since the list: a near rod's rod_far stays false
     for (const auto &rod : list)
-      if (rod_in_pass(rod, pass, atoms.rodmoved)) rod_one(rod);
+      if (rod_in_pass(rod, pass, atoms.rodmoved)) rod_one(rod, pass > 0 || !rod.near);
     e.reverse();
     for (int i = 0; i < nlocal; i++) {
       double p0[3], tau;
@@ -124,11 +125,11 @@ void WallPass::rod_contacts(WallEngine &e, std::vector<HandledRod> &list)
 }
 
 // the rod from bead i (owned) to bead j (owned or ghost): its first approaching touch, the
-// impact into the changes
-bool WallPass::rod_one(const HandledRod &rod)
+// impact into the changes; far: whether rod_far is to be asked (else known to be false)
+bool WallPass::rod_one(const HandledRod &rod, bool far)
 {
   const int i = rod.i, j = rod.j;
-  if (rod_far(i, rod.m, j, contacts.rod_radius(atoms.a.radius[i], atoms.a.radius[j])))
+  if (far && rod_far(i, rod.m, j, contacts.rod_radius(atoms.a.radius[i], atoms.a.radius[j])))
     return false;
   return contacts.rod_touch(walls, atoms.bead(i), atoms.bead(j), atoms.rodstate[i], dt, pose(),
                             report);

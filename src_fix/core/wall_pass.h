@@ -32,7 +32,8 @@ constexpr int ROD_CLEAR_SLOTS = 2;
 inline void clear_bead_caches(int &count, double *rodclear)
 {
   count = -1;
-  for (int k = 0; k < ROD_CLEAR_SLOTS; k++) rodclear[k * WallSweep::ROD_CLEAR + WallSweep::RCTAG] = 0.0;
+  for (int k = 0; k < ROD_CLEAR_SLOTS; k++)
+    rodclear[k * WallSweep::ROD_CLEAR + WallSweep::RCTAG] = 0.0;
 }
 
 // The adapter's atoms and per-atom rows for one pass (the engine may reallocate them between
@@ -114,7 +115,7 @@ struct WallPass {
   template <class Partner> StartBad rod_start_scan(Partner partner) const;
 
  private:
-  bool rod_one(const HandledRod &rod);
+  bool rod_one(const HandledRod &rod, bool far);
 };
 
 template <class Partner> StartBad WallPass::rod_start_scan(Partner partner) const
