@@ -10,15 +10,16 @@ from __future__ import annotations
 
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-CORE_TESTS = ("test_beadrod", "test_fluid_drag", "test_registries", "test_impact", "test_stability", "test_field_dispersion",
-              "test_trimesh", "test_orientation", "test_wall_motion", "test_rest_state", "test_rest_exchange",
-              "test_wall_contact", "test_fiber_topology", "test_beadrod_book")
+# every program of tests/core/CMakeLists.txt's list (VF_CORE_TESTS)
+_LIST = re.search(r"set\(VF_CORE_TESTS(.*?)\)", (REPO / "tests" / "core" / "CMakeLists.txt").read_text(), re.S)
+CORE_TESTS = tuple(_LIST.group(1).split()) if _LIST else ()
 
 
 def _tool(name: str) -> str:
@@ -65,6 +66,8 @@ def test_core_ctest(variant: str) -> None:
     out = _run([_tool("ctest"), "--test-dir", str(build), "--output-on-failure", "--no-tests=error",
                 "-L", "core"], "ctest of the core")
     # every core module's program ran
+    assert len(CORE_TESTS) >= 17, CORE_TESTS
+    assert set(CORE_TESTS) == {p.stem for p in (REPO / "tests" / "core").glob("test_*.cpp")}, CORE_TESTS
     assert "100% tests passed" in out, out
     for name in CORE_TESTS:
         assert f"core.{name}" in out, out
