@@ -44,30 +44,24 @@ BeadFluidRates bead_fluid_load(const DragLaw *fiber, const TorqueLaw &torque, do
   return out;
 }
 
-std::string fiber_length_for(const DragLaw &law, double length_user, long long molecule,
-                             const std::vector<double> &lengths, double D, long long id,
-                             double &Lf)
+std::string fiber_length_error(const DragLaw &law, double length_user, long long molecule,
+                               const std::vector<double> &lengths, double D, long long id)
 {
-  Lf = length_user;
-  if (Lf <= 0.0) {
-    Lf = (molecule >= 0 && molecule < (long long) lengths.size()) ? lengths[molecule] : 0.0;
-    if (Lf <= 0.0)
-      return format("Fix cfd/drag: bead %lld carries a rod but its fiber (molecule %lld) had no "
-                    "length when the run started: a fiber whose beads changed molecule ID "
-                    "during the run; give keyword length", id, molecule);
-  }
-  // the slender-body logarithm ln(L_f / D) -/+ 1/2 must stay positive
-  if (law.slender && Lf <= 2.0 * D)
-    return format("Fix cfd/drag drag %s needs a fiber length L_f > 2 D: bead %lld has L_f = %g "
-                  "m, D = %g m (check keyword length)", law.name, id, Lf, D);
-  return "";
+  double Lf;
+  if (fiber_length_ok(law, length_user, molecule, lengths, D, Lf)) return "";
+  if (Lf <= 0.0)
+    return format("Fix cfd/drag: bead %lld carries a rod but its fiber (molecule %lld) had no "
+                  "length when the run started: a fiber whose beads changed molecule ID "
+                  "during the run; give keyword length", id, molecule);
+  return format("Fix cfd/drag drag %s needs a fiber length L_f > 2 D: bead %lld has L_f = %g m, "
+                "D = %g m (check keyword length)", law.name, id, Lf, D);
 }
 
 std::string drag_step_error(double dt, const BeadFluidRates &r, long long id, double m, double D,
                             long long step)
 {
+  if (drag_step_ok(dt, r)) return "";
   const double tau = std::min(r.tau_t, r.tau_r);
-  if (!(dt > tau)) return "";
   return format("Fix cfd/drag: time step %.6g s exceeds the %s drag relaxation time %.6g s of "
                 "bead %lld (mass %.6g kg, D %.6g m, Re_p %.6g) at step %lld: the explicit drag "
                 "update overshoots above it and is unstable above twice it; use timestep <= "
@@ -85,21 +79,6 @@ void FluidTally::start_step()
 {
   for (double &t : total) t = 0.0;
   total[7] = INFINITY;
-}
-
-void FluidTally::add(const DragLaw &used, const double F[3], const double M[3],
-                     const BeadFluidRates &r, double id, double step)
-{
-  for (int d = 0; d < 3; d++) total[d] += F[d];
-  for (int d = 0; d < 3; d++) total[3 + d] += M[d];
-  total[6] = std::max(total[6], r.Re);
-  total[7] = std::min(total[7], std::min(r.tau_t, r.tau_r));
-  if (r.Re > used.re_hi && r.Re > hi[0]) {
-    hi[0] = r.Re; hi[1] = id; hi[2] = (double) drag_laws().index(used); hi[3] = step;
-  }
-  if (r.Re > 0.0 && r.Re < used.re_lo && (lo[0] == 0.0 || r.Re < lo[0])) {
-    lo[0] = r.Re; lo[1] = id; lo[2] = (double) drag_laws().index(used); lo[3] = step;
-  }
 }
 
 void FluidTally::range_keys(double key[2]) const

@@ -40,13 +40,26 @@ BeadFluidRates bead_fluid_load(const DragLaw *fiber, const TorqueLaw &torque, do
 
 // The fiber length L_f of the slender-body logarithm for a bead of fiber `molecule` carrying a
 // rod: the user's (length_user > 0), else its fiber's when the run started (lengths[molecule],
-// 0 if unknown). Returns "" or what is wrong, for the fix's error.
-std::string fiber_length_for(const DragLaw &law, double length_user, long long molecule,
-                             const std::vector<double> &lengths, double D, long long id,
-                             double &Lf);
+// 0 if unknown). False when it is unknown, or too short for a slender law (ln(L_f / D) -/+ 1/2
+// must stay positive: L_f > 2 D); fiber_length_error says why, for the fix's error.
+inline bool fiber_length_ok(const DragLaw &law, double length_user, long long molecule,
+                            const std::vector<double> &lengths, double D, double &Lf)
+{
+  Lf = length_user;
+  if (Lf <= 0.0)
+    Lf = (molecule >= 0 && molecule < (long long) lengths.size()) ? lengths[molecule] : 0.0;
+  return Lf > 0.0 && !(law.slender && Lf <= 2.0 * D);
+}
+std::string fiber_length_error(const DragLaw &law, double length_user, long long molecule,
+                               const std::vector<double> &lengths, double D, long long id);
 
 // The explicit drag update overshoots for dt > tau and is unstable above 2 tau
-// (docs/fix_cfd_drag.md, "Time step"): "" or the error for a bead of that ID, mass and D.
+// (docs/fix_cfd_drag.md, "Time step"): false for dt > tau; drag_step_error is the error for a
+// bead of that ID, mass and D.
+inline bool drag_step_ok(double dt, const BeadFluidRates &r)
+{
+  return !(dt > (r.tau_t < r.tau_r ? r.tau_t : r.tau_r));
+}
 std::string drag_step_error(double dt, const BeadFluidRates &r, long long id, double m, double D,
                             long long step);
 
@@ -59,7 +72,20 @@ struct FluidTally {
   FluidTally();
   void start_step();     // the totals of a new step
   void add(const DragLaw &used, const double F[3], const double M[3], const BeadFluidRates &r,
-           double id, double step);
+           double id, double step)
+  {
+    for (int d = 0; d < 3; d++) total[d] += F[d];
+    for (int d = 0; d < 3; d++) total[3 + d] += M[d];
+    if (r.Re > total[6]) total[6] = r.Re;
+    const double tau = r.tau_t < r.tau_r ? r.tau_t : r.tau_r;
+    if (tau < total[7]) total[7] = tau;
+    if (r.Re > used.re_hi && r.Re > hi[0]) {
+      hi[0] = r.Re; hi[1] = id; hi[2] = (double) drag_laws().index(used); hi[3] = step;
+    }
+    if (r.Re > 0.0 && r.Re < used.re_lo && (lo[0] == 0.0 || r.Re < lo[0])) {
+      lo[0] = r.Re; lo[1] = id; lo[2] = (double) drag_laws().index(used); lo[3] = step;
+    }
+  }
   // the keys of a MAXLOC reduction over the ranks: the rank with the worst bead above (0) and
   // below (1) the range; a key of -1 (above) or -INFINITY (below) means none
   void range_keys(double key[2]) const;

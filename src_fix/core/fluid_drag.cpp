@@ -137,7 +137,7 @@ double fiber_force(double rho, double mu, double D, double l, double Lf, const d
                    const double t[3], double F[3], double *stiff)
 {
   const double V = len3(vrel);
-  const double Re = bead_reynolds(rho, mu, D, vrel);
+  const double Re = mu > 0.0 ? rho * D * V / mu : 0.0;    // bead_reynolds, with V
   if (stiff) *stiff = 0.0;
   if (V == 0.0 && !Law::linear) return 0.0;    // C_D V -> 0 as V -> 0: no force, no stiffness
   double vt[3], vn[3];

@@ -394,18 +394,18 @@ void FixCfdDrag::fluid_loads(bool advance)
     if (fb && fb->length[i] > 0.0) {    // a bead with no rod is a sphere
       used = law;
       double Lf;
-      const std::string bad = vf::fiber_length_for(*law, length_user, atom->molecule[i],
-                                                   fiber_length, D, atom->tag[i], Lf);
-      if (!bad.empty()) error->one(FLERR, bad);
+      if (!vf::fiber_length_ok(*law, length_user, atom->molecule[i], fiber_length, D, Lf))
+        error->one(FLERR, vf::fiber_length_error(*law, length_user, atom->molecule[i],
+                                                fiber_length, D, atom->tag[i]));
       rates = vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
                                   fb->axis[i], fb->length[i], Lf, F, M);
     } else {
       rates = vf::bead_fluid_load(nullptr, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
                                   nullptr, 0.0, 0.0, F, M);
     }
-    const std::string slow = vf::drag_step_error(dt, rates, atom->tag[i], rmass[i], D,
-                                                 update->ntimestep);
-    if (!slow.empty()) error->one(FLERR, slow);
+    if (!vf::drag_step_ok(dt, rates))
+      error->one(FLERR, vf::drag_step_error(dt, rates, atom->tag[i], rmass[i], D,
+                                            update->ntimestep));
 
     if (fresh) {
       // the interaction time: the eddy lifetime, or the crossing time if shorter

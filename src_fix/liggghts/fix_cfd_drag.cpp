@@ -273,18 +273,18 @@ void FixCfdDrag::fluid_loads()
     if (fb && fb->length[i] > 0.0) {    // a bead with no rod is a sphere
       used = law;
       double Lf;
-      const std::string bad = vf::fiber_length_for(*law, length_user, atom->molecule[i],
-                                                   fiber_length, D, atom->tag[i], Lf);
-      if (!bad.empty()) vf_liggghts::one(lmp, FLERR, bad);
+      if (!vf::fiber_length_ok(*law, length_user, atom->molecule[i], fiber_length, D, Lf))
+        vf_liggghts::one(lmp, FLERR, vf::fiber_length_error(*law, length_user, atom->molecule[i],
+                                                fiber_length, D, atom->tag[i]));
       rates = vf::bead_fluid_load(law, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
                                   fb->axis[i], fb->length[i], Lf, F, M);
     } else {
       rates = vf::bead_fluid_load(NULL, *torque_law, rho, mu, rmass[i], radius[i], vrel, W,
                                   NULL, 0.0, 0.0, F, M);
     }
-    const std::string slow = vf::drag_step_error(dt, rates, atom->tag[i], rmass[i], D,
-                                                 update->ntimestep);
-    if (!slow.empty()) vf_liggghts::one(lmp, FLERR, slow);
+    if (!vf::drag_step_ok(dt, rates))
+      vf_liggghts::one(lmp, FLERR, vf::drag_step_error(dt, rates, atom->tag[i], rmass[i], D,
+                                                       update->ntimestep));
     tally.add(*used, F, M, rates, (double) atom->tag[i], (double) update->ntimestep);
     vf::add3(f[i], F, f[i]);
     if (torque_law->acts) vf::add3(torque[i], M, torque[i]);

@@ -116,18 +116,22 @@ void test_fix_bookkeeping()
   const DragLaw &stokes = drag_laws().get("stokes"), &paper = drag_laws().get("paper");
   const std::vector<double> lengths{0.0, 1e-3};
   double Lf = -1.0;
-  CHECK(fiber_length_for(stokes, -1.0, 1, lengths, 2e-5, 7, Lf).empty() && Lf == 1e-3);
-  CHECK(fiber_length_for(stokes, 5e-4, 3, lengths, 2e-5, 7, Lf).empty() && Lf == 5e-4);
-  const std::string none = fiber_length_for(stokes, -1.0, 0, lengths, 2e-5, 7, Lf);
+  CHECK(fiber_length_ok(stokes, -1.0, 1, lengths, 2e-5, Lf) && Lf == 1e-3);
+  CHECK(fiber_length_ok(stokes, 5e-4, 3, lengths, 2e-5, Lf) && Lf == 5e-4);
+  CHECK(fiber_length_error(stokes, 5e-4, 3, lengths, 2e-5, 7).empty());
+  CHECK(!fiber_length_ok(stokes, -1.0, 0, lengths, 2e-5, Lf));
+  const std::string none = fiber_length_error(stokes, -1.0, 0, lengths, 2e-5, 7);
   CHECK(none.find("Fix cfd/drag: bead 7 carries a rod but its fiber (molecule 0) had no length") == 0);
-  CHECK(!fiber_length_for(stokes, -1.0, 9, lengths, 2e-5, 7, Lf).empty());
-  const std::string shortf = fiber_length_for(stokes, 3e-5, 1, lengths, 2e-5, 7, Lf);
+  CHECK(!fiber_length_ok(stokes, -1.0, 9, lengths, 2e-5, Lf));
+  CHECK(!fiber_length_ok(stokes, 3e-5, 1, lengths, 2e-5, Lf));
+  const std::string shortf = fiber_length_error(stokes, 3e-5, 1, lengths, 2e-5, 7);
   CHECK(shortf == "Fix cfd/drag drag stokes needs a fiber length L_f > 2 D: bead 7 has L_f = "
                   "3e-05 m, D = 2e-05 m (check keyword length)");
-  CHECK(fiber_length_for(paper, 3e-5, 1, lengths, 2e-5, 7, Lf).empty());    // not slender
+  CHECK(fiber_length_ok(paper, 3e-5, 1, lengths, 2e-5, Lf));    // not slender
 
   BeadFluidRates r{20.0, 2e-6, 5e-6};
-  CHECK(drag_step_error(1e-6, r, 3, 1e-11, 2e-5, 10).empty());
+  CHECK(drag_step_ok(1e-6, r) && drag_step_error(1e-6, r, 3, 1e-11, 2e-5, 10).empty());
+  CHECK(drag_step_ok(2e-6, r) && !drag_step_ok(2.0000001e-6, r));    // dt = tau is allowed
   const std::string slow = drag_step_error(3e-6, r, 3, 1e-11, 2e-5, 10);
   CHECK(slow.find("Fix cfd/drag: time step 3e-06 s exceeds the translational drag relaxation "
                   "time 2e-06 s of bead 3 (mass 1e-11 kg, D 2e-05 m, Re_p 20) at step 10") == 0);
