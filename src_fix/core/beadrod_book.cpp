@@ -59,19 +59,6 @@ double BeadRodBook::vector(int n) const
   return energy_all[n];
 }
 
-RodStrain rod_strain(BeadRodBook &book, const double xi[3], const double xj[3], double l0,
-                     double strain_max)
-{
-  double d[3];
-  sub3(xj, xi, d);
-  RodStrain s;
-  s.length = len3(d);
-  s.strain = (s.length - l0) / l0;
-  book.strain_local = std::max(book.strain_local, std::fabs(s.strain));
-  s.beyond = strain_max > 0.0 && !(std::fabs(s.strain) <= strain_max);    // NaN too
-  return s;
-}
-
 int too_fast(double *const *v, const int *mask, int groupbit, int n, double speed_max,
              double &speed)
 {

@@ -7,7 +7,10 @@
 #include "beadrod_options.h"
 #include "fiber_terms.h"
 #include "stability.h"
+#include "vec3.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace vf {
@@ -43,8 +46,18 @@ struct RodStrain {
   bool beyond;    // beyond strain_max (NaN too)
 };
 // the strain of the rod from xi to xj of rest length l0, noted in book.strain_local
-RodStrain rod_strain(BeadRodBook &book, const double xi[3], const double xj[3], double l0,
-                     double strain_max);
+inline RodStrain rod_strain(BeadRodBook &book, const double xi[3], const double xj[3], double l0,
+                            double strain_max)
+{
+  double d[3];
+  sub3(xj, xi, d);
+  RodStrain s;
+  s.length = len3(d);
+  s.strain = (s.length - l0) / l0;
+  book.strain_local = std::max(book.strain_local, std::fabs(s.strain));
+  s.beyond = strain_max > 0.0 && !(std::fabs(s.strain) <= strain_max);    // NaN too
+  return s;
+}
 // the first owned bead 0 .. n-1 of the group faster than speed_max (> 0; NaN too), or -1
 int too_fast(double *const *v, const int *mask, int groupbit, int n, double speed_max,
              double &speed);

@@ -34,25 +34,6 @@ void bead_loads(const FiberMaterial &m, const FiberArrays &a, int i, int h, int 
              j >= 0 ? &a.load[j][SLOT_VALUES * SLOT_FROM_PREV] : nullptr, energy);
 }
 
-void slot_sum(const double *b, double out[6])
-{
-  for (int k = 0; k < 6; k++) out[k] = (b[k] + b[SLOT_VALUES + k]) + b[2 * SLOT_VALUES + k];
-}
-
-void add_loads(double *const *load, const int *mask, int groupbit, int n, double **f,
-               double **torque)
-{
-  for (int i = 0; i < n; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double s[6];
-    slot_sum(load[i], s);
-    for (int k = 0; k < 3; k++) {
-      f[i][k] += s[k];
-      torque[i][k] += s[3 + k];
-    }
-  }
-}
-
 void probe_loads(double *const *slots, const std::vector<int> &dofs, double *load)
 {
   for (std::size_t a = 0; a < dofs.size(); a++) slot_sum(slots[dofs[a]], load + 6 * a);

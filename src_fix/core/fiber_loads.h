@@ -36,10 +36,24 @@ void reset_loads(const FiberArrays &a, int nall);
 void bead_loads(const FiberMaterial &m, const FiberArrays &a, int i, int h, int j,
                 double energy[4]);
 // the load (6 values) of a bead: its slots summed in the fixed order (prev + self) + next
-void slot_sum(const double *slots, double out[6]);
+inline void slot_sum(const double *b, double out[6])
+{
+  for (int k = 0; k < 6; k++) out[k] = (b[k] + b[SLOT_VALUES + k]) + b[2 * SLOT_VALUES + k];
+}
 // the summed slots added to the force and torque of the owned beads 0 .. n-1 of the group
-void add_loads(double *const *load, const int *mask, int groupbit, int n, double **f,
-               double **torque);
+inline void add_loads(double *const *load, const int *mask, int groupbit, int n, double **f,
+                      double **torque)
+{
+  for (int i = 0; i < n; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double s[6];
+    slot_sum(load[i], s);
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += s[k];
+      torque[i][k] += s[3 + k];
+    }
+  }
+}
 
 // The owned beads of the group on a fiber (mask, packed rows, 0 .. n-1) as the beads of a
 // stiffness probe (stability.h); returns their local indices.
