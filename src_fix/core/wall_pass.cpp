@@ -74,32 +74,9 @@ bool WallPass::rod_far(int i, int m, int j, double R)
                        atoms.travel[j], (double) atoms.tag[j], R);
 }
 
-bool WallPass::rod_list(WallEngine &e, std::vector<HandledRod> &list)
-{
-  list.clear();
-  int near = 0;
-  for (int i = 0; i < atoms.nlocal; i++) {
-    if (!(atoms.mask[i] & atoms.groupbit)) continue;
-    for (int m = 0; m < atoms.num_bond[i]; m++) {
-      const int j = e.partner(i, m);
-      if (j < 0) continue;
-      const double R = contacts.rod_radius(atoms.a.radius[i], atoms.a.radius[j]);
-      const int isnear = rod_far(i, m, j, R) ? 0 : 1;
-      near |= isnear;
-      list.push_back({i, j, m, (int) (std::min(atoms.tag[i], atoms.tag[j]) % 2), isnear});
-    }
-  }
-  return near != 0;
-}
-
-void WallPass::rod_contacts(WallEngine &e, std::vector<HandledRod> &list)
+void WallPass::rod_passes(WallEngine &e, const std::vector<HandledRod> &list)
 {
   const int nlocal = atoms.nlocal;
-  // first, whether any rod can reach a rod edge in this step at all (rod_far): if none can,
-  // the passes would find no touch
-  e.forward();
-  const int near = rod_list(e, list) ? 1 : 0;
-  if (!e.max_all(near)) return;
 
   double **dbuf = atoms.a.change;
   int nmoved = 0;    // beads changed by rod impacts in the first round, on this rank

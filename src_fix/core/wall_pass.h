@@ -9,6 +9,7 @@
 
 #include "wall_contact.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -102,10 +103,19 @@ struct WallPass {
   void sweep_bead(int i, double p0[3], double tau);
   // the rod of bond slot m of bead i (to j, radius R) cannot touch a rod edge in this step
   bool rod_far(int i, int m, int j, double R);
-  // the rods this rank handles (list), with near = it may reach a rod edge; true if any does
-  bool rod_list(WallEngine &e, std::vector<HandledRod> &list);
+  // the rods this rank handles (list), with near = it may reach a rod edge; true if any does.
+  // Engine: the adapter's own WallEngine class, so that its partner lookup (once per rod and
+  // step) is a direct call
+  template <class Engine> bool rod_list(Engine &e, std::vector<HandledRod> &list);
   // the rod passes of a step (the docs' two colours, twice); list: a work vector
-  void rod_contacts(WallEngine &e, std::vector<HandledRod> &list);
+  template <class Engine> void rod_contacts(Engine &e, std::vector<HandledRod> &list)
+  {
+    // first, whether any rod can reach a rod edge in this step at all (rod_far): if none can,
+    // the passes would find no touch
+    e.forward();
+    const int near = rod_list(e, list) ? 1 : 0;
+    if (e.max_all(near)) rod_passes(e, list);
+  }
   // hertz: the beads' (rods') spring-dashpot forces added into f and torque
   void bead_forces(bool setup, double step);
   void rod_forces(WallEngine &e, bool setup, double step);
@@ -115,8 +125,27 @@ struct WallPass {
   template <class Partner> StartBad rod_start_scan(Partner partner) const;
 
  private:
+  void rod_passes(WallEngine &e, const std::vector<HandledRod> &list);
   bool rod_one(const HandledRod &rod, bool far);
 };
+
+template <class Engine> bool WallPass::rod_list(Engine &e, std::vector<HandledRod> &list)
+{
+  list.clear();
+  int near = 0;
+  for (int i = 0; i < atoms.nlocal; i++) {
+    if (!(atoms.mask[i] & atoms.groupbit)) continue;
+    for (int m = 0; m < atoms.num_bond[i]; m++) {
+      const int j = e.partner(i, m);
+      if (j < 0) continue;
+      const double R = contacts.rod_radius(atoms.a.radius[i], atoms.a.radius[j]);
+      const int isnear = rod_far(i, m, j, R) ? 0 : 1;
+      near |= isnear;
+      list.push_back({i, j, m, (int) (std::min(atoms.tag[i], atoms.tag[j]) % 2), isnear});
+    }
+  }
+  return near != 0;
+}
 
 template <class Partner> StartBad WallPass::rod_start_scan(Partner partner) const
 {

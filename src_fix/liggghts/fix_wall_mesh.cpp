@@ -58,7 +58,7 @@ bool is_stl(const std::string &s)
 }    // namespace
 
 // the rod passes' engine side (vf::WallEngine): comm, the maximum over the ranks, partners
-class FixWallMesh::Engine : public vf::WallEngine {
+class FixWallMesh::Engine final : public vf::WallEngine {
  public:
   explicit Engine(FixWallMesh *f) : fix(f) {}
   void forward() { fix->comm->forward_comm_fix(fix); }
