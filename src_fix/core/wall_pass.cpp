@@ -112,6 +112,42 @@ bool WallPass::rod_one(const HandledRod &rod, bool far)
                             report);
 }
 
+void WallPass::beads_step_to_body(double t0, double t1)
+{
+  const BeadArrays &b = atoms.a;
+  for (int i = 0; i < atoms.nlocal; i++)
+    if (atoms.mask[i] & atoms.groupbit)
+      step_to_body(motion, frame, t0, t1, dt, b.x[i], b.v[i], b.omega[i], atoms.fsave[i]);
+}
+
+void WallPass::beads_step_to_world(double t1)
+{
+  const BeadArrays &b = atoms.a;
+  for (int i = 0; i < atoms.nlocal; i++)
+    if (atoms.mask[i] & atoms.groupbit)
+      step_to_world(motion, frame, t1, b.x[i], b.v[i], b.omega[i], atoms.fsave[i]);
+}
+
+void WallPass::beads_instant_to_body(double t)
+{
+  const BeadArrays &b = atoms.a;
+  for (int i = 0; i < atoms.nall; i++)
+    if (atoms.mask[i] & atoms.groupbit)
+      instant_to_body(motion, frame, t, b.x[i], b.v[i], b.omega[i],
+                      i < atoms.nlocal ? b.f[i] : nullptr,
+                      i < atoms.nlocal ? b.torque[i] : nullptr, atoms.fsave[i]);
+}
+
+void WallPass::beads_instant_to_world()
+{
+  const BeadArrays &b = atoms.a;
+  for (int i = 0; i < atoms.nall; i++)
+    if (atoms.mask[i] & atoms.groupbit)
+      instant_to_world(motion, frame, b.x[i], b.v[i], b.omega[i],
+                       i < atoms.nlocal ? b.f[i] : nullptr,
+                       i < atoms.nlocal ? b.torque[i] : nullptr, atoms.fsave[i]);
+}
+
 /* hertz: the spring-dashpot on the nearest feature, same e_n as the impulse model
    (WallContacts::bead_force, rod_force). At a run's setup no time passes. Rods: all are
    evaluated from the same state (forces add), the ghost bead's share goes to its owner by

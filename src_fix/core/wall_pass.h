@@ -116,6 +116,13 @@ struct WallPass {
     const int near = rod_list(e, list) ? 1 : 0;
     if (e.max_all(near)) rod_passes(e, list);
   }
+  // moving walls (wall_sweep.h): the group's owned beads' step t0 -> t1 into the wall's body
+  // frame (frame: the step's rotation) and back; at an instant t the owned and ghost beads (and
+  // the owned beads' forces and torques) into the pose at t (frame: its rotation) and back
+  void beads_step_to_body(double t0, double t1);
+  void beads_step_to_world(double t1);
+  void beads_instant_to_body(double t);
+  void beads_instant_to_world();
   // hertz: the beads' (rods') spring-dashpot forces added into f and torque
   void bead_forces(bool setup, double step);
   void rod_forces(WallEngine &e, bool setup, double step);

@@ -781,26 +781,19 @@ void FixWallMesh::grow_frame()
 
 void FixWallMesh::step_to_body(double t0, double t1)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   grow_frame();
   if (motion.rotating()) {
     step_t0 = t0;
     motion.rotation(0.5 * (t0 + t1), frame_R);
   }
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit)
-      vf::step_to_body(motion, frame_R, t0, t1, update->dt, x[i], v[i], omega[i], fsave[i]);
+  Report report(error);
+  pass(report).beads_step_to_body(t0, t1);
 }
 
 void FixWallMesh::step_to_world(double t1)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) vf::step_to_world(motion, frame_R, t1, x[i], v[i], omega[i], fsave[i]);
+  Report report(error);
+  pass(report).beads_step_to_world(t1);
   if (motion.rotating()) motion.rotation(0.0, frame_R);
 }
 
@@ -814,27 +807,15 @@ void FixWallMesh::step_to_world(double t1)
 
 void FixWallMesh::instant_to_body(double t)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double **f = atom->f, **torque = atom->torque;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   grow_frame();
   motion.rotation(t, frame_R);
-  for (int i = 0; i < nall; i++)
-    if (mask[i] & groupbit)
-      vf::instant_to_body(motion, frame_R, t, x[i], v[i], omega[i], i < nlocal ? f[i] : nullptr,
-                          i < nlocal ? torque[i] : nullptr, fsave[i]);
+  Report report(error);
+  pass(report).beads_instant_to_body(t);
 }
 
 void FixWallMesh::instant_to_world()
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double **f = atom->f, **torque = atom->torque;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    if (mask[i] & groupbit)
-      vf::instant_to_world(motion, frame_R, x[i], v[i], omega[i], i < nlocal ? f[i] : nullptr,
-                           i < nlocal ? torque[i] : nullptr, fsave[i]);
+  Report report(error);
+  pass(report).beads_instant_to_world();
   motion.rotation(0.0, frame_R);
 }

@@ -707,38 +707,27 @@ void FixWallMesh::step_to_body(double t0, double t1)
     step_t0 = t0;
     motion.rotation(0.5 * (t0 + t1), frame_R);
   }
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit)
-      vf::step_to_body(motion, frame_R, t0, t1, update->dt, atom->x[i], atom->v[i],
-                       atom->omega[i], fsave[i]);
+  Report report(lmp);
+  pass(report).beads_step_to_body(t0, t1);
 }
 
 void FixWallMesh::step_to_world(double t1)
 {
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit)
-      vf::step_to_world(motion, frame_R, t1, atom->x[i], atom->v[i], atom->omega[i], fsave[i]);
+  Report report(lmp);
+  pass(report).beads_step_to_world(t1);
   if (motion.rotating()) motion.rotation(0.0, frame_R);
 }
 
 void FixWallMesh::instant_to_body(double t)
 {
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   motion.rotation(t, frame_R);
-  for (int i = 0; i < nall; i++)
-    if (atom->mask[i] & groupbit)
-      vf::instant_to_body(motion, frame_R, t, atom->x[i], atom->v[i], atom->omega[i],
-                          i < nlocal ? atom->f[i] : NULL, i < nlocal ? atom->torque[i] : NULL,
-                          fsave[i]);
+  Report report(lmp);
+  pass(report).beads_instant_to_body(t);
 }
 
 void FixWallMesh::instant_to_world()
 {
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    if (atom->mask[i] & groupbit)
-      vf::instant_to_world(motion, frame_R, atom->x[i], atom->v[i], atom->omega[i],
-                           i < nlocal ? atom->f[i] : NULL, i < nlocal ? atom->torque[i] : NULL,
-                           fsave[i]);
+  Report report(lmp);
+  pass(report).beads_instant_to_world();
   motion.rotation(0.0, frame_R);
 }
