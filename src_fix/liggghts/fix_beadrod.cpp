@@ -217,9 +217,8 @@ void FixBeadRod::capture_rest_state()
   if (why.empty()) why = capture_by_fiber(local);
   if (!why.empty()) capture_gathered(local);
 
-  double bytes = (double) capture_peak, bytes_max = 0.0, t = MPI_Wtime() - start, t_max = 0.0;
-  bytes_max = vf_mpi::largest(world)(bytes);
-  t_max = vf_mpi::largest(world)(t);
+  const double bytes_max = vf_mpi::largest(world)((double) capture_peak);
+  const double t_max = vf_mpi::largest(world)(MPI_Wtime() - start);
   natoms_known = atom->natoms;
   nbonds_known = atom->nbonds;
   vf_liggghts::log(lmp, std::string("fix beadrod ") + id + ": rest state " +
