@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -107,6 +108,14 @@ std::vector<Triangle> read_ascii(const std::string &path, const std::string &dat
 }
 
 }    // namespace
+
+bool is_stl_name(const std::string &s)
+{
+  if (s.size() < 4) return false;
+  std::string e = s.substr(s.size() - 4);
+  for (auto &c : e) c = (char) std::tolower((unsigned char) c);
+  return e == ".stl";
+}
 
 std::vector<Triangle> read_stl(const std::string &path, double scale, int wall)
 {

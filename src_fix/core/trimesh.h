@@ -21,6 +21,8 @@ struct Triangle {
 // coordinates by `scale` (1e-3 for a file in mm). The normals stored in the file are ignored:
 // orientation comes from the vertex order. Throws on unreadable/truncated/malformed files.
 std::vector<Triangle> read_stl(const std::string &path, double scale, int wall);
+// whether a command argument names an STL file (ends in .stl, any case)
+bool is_stl_name(const std::string &s);
 
 // Refuse degenerate triangles (zero area or slivers: twice the area < 1e-10 * longest edge^2),
 // non-finite coordinates, edges shared by more than two triangles (non-manifold) and

@@ -56,14 +56,6 @@ struct Report : vf::WallReport {
   void warning(const std::string &msg) override { error->warning(FLERR, msg); }
   void one(const std::string &msg) override { error->one(FLERR, msg); }
 };
-
-bool is_stl(const std::string &s)
-{
-  if (s.size() < 4) return false;
-  std::string e = s.substr(s.size() - 4);
-  for (auto &c : e) c = (char) std::tolower((unsigned char) c);
-  return e == ".stl";
-}
 }    // namespace
 
 // the rod passes' engine side (vf::WallEngine): comm, the maximum over the ranks, partners
@@ -94,7 +86,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   std::vector<std::string> &files = contacts.files;
   vf::ImpactMaterial &mat = contacts.mat;
   double &core = contacts.core;
-  while (iarg < narg && is_stl(arg[iarg])) files.emplace_back(arg[iarg++]);
+  while (iarg < narg && vf::is_stl_name(arg[iarg])) files.emplace_back(arg[iarg++]);
   if (files.empty())
     error->all(FLERR, "Fix wall/mesh needs at least one STL file (*.stl), got {}", arg[3]);
 

@@ -47,14 +47,6 @@ struct Report : vf::WallReport {
   void warning(const std::string &msg) { lmp->error->warning(FLERR, vf_liggghts::lasting(msg)); }
   void one(const std::string &msg) { vf_liggghts::one(lmp, FLERR, msg); }
 };
-
-bool is_stl(const std::string &s)
-{
-  if (s.size() < 4) return false;
-  std::string e = s.substr(s.size() - 4);
-  for (auto &c : e) c = (char) std::tolower((unsigned char) c);
-  return e == ".stl";
-}
 }    // namespace
 
 // the rod passes' engine side (vf::WallEngine): comm, the maximum over the ranks, partners
@@ -85,7 +77,7 @@ FixWallMesh::FixWallMesh(LAMMPS *lmp, int narg, char **arg) :
   std::vector<std::string> &files = contacts.files;
   vf::ImpactMaterial &mat = contacts.mat;
   double &core = contacts.core;
-  while (iarg < narg && is_stl(arg[iarg])) files.emplace_back(arg[iarg++]);
+  while (iarg < narg && vf::is_stl_name(arg[iarg])) files.emplace_back(arg[iarg++]);
   if (files.empty())
     fail(std::string("Fix wall/mesh needs at least one STL file (*.stl), got ") + arg[3]);
 

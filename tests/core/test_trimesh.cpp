@@ -234,8 +234,16 @@ void test_capsule_edge()
 
 }    // namespace
 
+// the wall command's file arguments: names ending in .stl, any case
+void test_stl_names()
+{
+  CHECK(is_stl_name("housing.stl") && is_stl_name("meshes/B/SPINDLE.STL") && is_stl_name(".Stl"));
+  CHECK(!is_stl_name("stl") && !is_stl_name("units") && !is_stl_name("wall.stl.gz"));
+}
+
 int main()
 {
+  test_stl_names();
   test_closest_point();
   test_sweep_sphere();
   test_segments();
