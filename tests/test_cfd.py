@@ -326,14 +326,16 @@ def test_early_stopped_solver_is_detected(coarse, tmp_path):
 
 
 @needs_foam
-def test_initial_from_maps_another_solution(coarse, tmp_path):
+def test_initial_from_maps_another_solution(coarse, tmp_path, monkeypatch):
     """--initial-from: time 0 of a new case holds the mapped solution (non-uniform U, the fields of
-    0.orig only); another nozzle or an unsolved folder is refused with its reason."""
+    0.orig only), also for a case given by a relative path (OpenFOAM runs in the case folder);
+    another nozzle or an unsolved folder is refused with its reason."""
     out, _ = coarse
     c = tmp_path / "mapped"
     shutil.copytree(out / "case", c, ignore=shutil.ignore_patterns("processor*", "[1-9]*", "postProcessing", "VTK",
                                                                  ".done-solve", ".done-export", "log.*"))
-    pipeline._prepare_fields(c, 1, out)
+    monkeypatch.chdir(tmp_path)
+    pipeline._prepare_fields(pathlib.Path("mapped"), 1, out)
     assert sorted(p.name for p in (c / "0").iterdir()) == sorted(p.name for p in (c / "0.orig").iterdir())
     head = (c / "0" / "U").read_bytes()[:4000]
     assert b"internalField   nonuniform" in head or b"internalField nonuniform" in head

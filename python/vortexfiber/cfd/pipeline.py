@@ -230,9 +230,9 @@ def _source_case(case: pathlib.Path, initial_from: str | pathlib.Path) -> pathli
 def _mapping_source(case: pathlib.Path, src: pathlib.Path) -> pathlib.Path:
     """A view of ``src`` (links) whose latest time holds only the solved fields of ``0.orig``:
     mapFields 1912 maps every field it finds and crashes on function-object fields such as
-    mag(U)."""
+    mag(U). Absolute: OpenFOAM runs in the case folder, a relative ``case`` would not resolve there."""
     latest = max((d for d in src.iterdir() if d.is_dir() and re.match(r"^\d+$", d.name)), key=lambda d: int(d.name))
-    view = case / "mapsource"
+    view = case.resolve() / "mapsource"
     if view.exists():
         shutil.rmtree(view)
     (view / latest.name).mkdir(parents=True)
