@@ -26,7 +26,7 @@ def loop_time(files: scene.SceneFiles, steps: int, drop: str | None) -> float:
             lmp.command(f"variable {k} index {v}")
         lmp.command("variable nsteps index 0")
         lmp.file(str(files.input))
-        lmp.command("undump traj")
+        lmp.command("unfix traj")
         lmp.command("thermo_style custom step")
         lmp.command(f"thermo {steps}")
         if drop:

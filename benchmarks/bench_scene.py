@@ -13,7 +13,9 @@ then averaged over the snapshots (the demo's time average).
 - ``drag LAW``: bare + fix cfd/drag with that law (torque lukerchenko, the scene's);
 - ``walls``: bare + fix wall/mesh (the fiber keeps the snapshot's velocities, no drag);
 - ``scene``: the demo's input itself (drag paper, gravity, walls, its dump and thermo output);
-- ``scene - walls``: the scene without fix wall/mesh; walls us/bead-step = scene - this.
+- ``scene - walls``: the scene without fix wall/mesh (its dump and thermo output kept, the
+  thermo without the wall's columns); walls us/bead-step = scene - this;
+- ``scene - outputs``: the scene without its dump and thermo output; outputs = scene - this.
 
 Then the boxes of 10, 100 and 1000 fibers with bead-bead contact of bench_many_fibers.py run on
 1 and 2 ranks (``--fiber-steps`` steps, ``--fiber-rounds`` rounds; LAMMPS's Loop time), with the
@@ -38,7 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import bench_many_fibers  # noqa: E402
 
 LAWS = ("paper", "stokes", "stokes/rft", "cotton", "sphere")
-VARIANTS = ("bare",) + tuple(f"drag {law}" for law in LAWS) + ("walls", "scene", "scene - walls")
+VARIANTS = ("bare",) + tuple(f"drag {law}" for law in LAWS) + ("walls", "scene", "scene - walls", "scene - outputs")
 
 
 def restart_input(files: scene.SceneFiles) -> str:
@@ -75,6 +77,12 @@ def make_snapshots(files: scene.SceneFiles, folder: Path, count: int) -> tuple[l
     return snaps, cpu, nsteps
 
 
+def thermo_without_walls(files: scene.SceneFiles) -> str:
+    """The scene's thermo_style without the columns of fix wall/mesh (f_wall...)."""
+    line = next(ln for ln in files.input.read_text().splitlines() if ln.startswith("thermo_style "))
+    return " ".join(w for w in line.split() if not w.startswith("f_wall"))
+
+
 def variant(inp: Path, files: scene.SceneFiles, snap: Path, name: str, dump: Path):
     """A LAMMPS instance at the snapshot with the fixes of variant ``name``, set up (run 0)."""
     lmp = run.lammps_with_plugin()
@@ -83,12 +91,13 @@ def variant(inp: Path, files: scene.SceneFiles, snap: Path, name: str, dump: Pat
     lmp.command(f"variable dumpfile index {dump}")
     lmp.command(f"variable snap index {snap}")
     lmp.file(str(inp))
-    if name != "scene":
-        lmp.command("undump traj")
+    if name not in ("scene", "scene - walls"):
+        lmp.command("unfix traj")
         lmp.command("thermo_style custom step")
     if name == "scene - walls":
+        lmp.command(thermo_without_walls(files))
         lmp.command("unfix wall")
-    elif name != "scene":
+    elif not name.startswith("scene"):
         lmp.command("unfix grav")
         lmp.command("unfix drag")
         if name != "walls":
@@ -126,6 +135,7 @@ def main() -> None:
         cost = {v: [] for v in VARIANTS}            # per snapshot: median ns per bead-step
         ratio = {v: [] for v in VARIANTS}           # per snapshot: median of per-round ratios to bare
         wall_cost = []                              # per snapshot: median of scene - (scene - walls)
+        out_cost = []                               # per snapshot: median of scene - (scene - outputs)
         for snap in snaps:
             times = {v: [] for v in VARIANTS}
             for r in range(args.rounds):
@@ -143,6 +153,7 @@ def main() -> None:
                 cost[v].append(statistics.median(times[v]) * per)
                 ratio[v].append(statistics.median(a / b for a, b in zip(times[v], times["bare"])))
             wall_cost.append(statistics.median(a - b for a, b in zip(times["scene"], times["scene - walls"])) * per)
+            out_cost.append(statistics.median(a - b for a, b in zip(times["scene"], times["scene - outputs"])) * per)
         many, _ = bench_many_fibers.measure(args.fibers, args.fiber_steps, args.fiber_rounds, tmp)
     mean = lambda xs: sum(xs) / len(xs)
     print(f"nozzle scene, condition B: {nbeads} beads, {demo_steps} steps in the demo; {args.snapshots} snapshots "
@@ -158,6 +169,8 @@ def main() -> None:
     walls = mean(wall_cost)
     print(f"| walls in the scene (scene - (scene - walls)) | {walls:.0f} | | " +
           " | ".join(f"{c:.0f}" for c in wall_cost) + " |")
+    print(f"| outputs in the scene (scene - (scene - outputs)) | {mean(out_cost):.0f} | | " +
+          " | ".join(f"{c:.0f}" for c in out_cost) + " |")
     share = {law: mean(ratio[f"drag {law}"]) - 1.0 for law in LAWS}
     print(f"\ndrag fix share (ratio - 1) x bare, ns per bead-step: " +
           ", ".join(f"{law} {share[law] * mean(cost['bare']):.0f}" for law in LAWS))

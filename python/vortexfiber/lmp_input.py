@@ -86,8 +86,8 @@ fix grav free gravity ${g} vector 0 -1 0
 NOZZLE_DRAG
 fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm model ${wallmodel} friction ${friction}
 
-dump traj all custom ${dumpevery} ${dumpfile} DUMP_COLUMNS
-dump_modify traj sort id format float %.9g
+# the trajectory: the text of dump custom (sorted by id, %.9g), written faster (docs/fix_trajectory.md)
+fix traj all trajectory ${dumpevery} ${dumpfile} DUMP_COLUMNS digits 9
 timestep ${dt}
 thermo_style custom step time THERMO_OUTPUTS v_endx v_endy v_endz v_endv
 thermo_modify format float %.6g norm no
@@ -344,8 +344,7 @@ def input_text(sc, lay: dict, fibers, mat_list, mat_names, dt: float, nsteps: in
     refs = " ".join(dict.fromkeys(r for _, r, *_ in lay["outputs"]))
     L += ["",
           f"# thermo columns: {', '.join(label for label, *_ in lay['outputs'])} (docs/outputs.md)",
-          f"dump traj all custom {dump_every} fibers.dump {DUMP_COLUMNS}",
-          "dump_modify traj sort id format float %.9g",
+          f"fix traj all trajectory {dump_every} fibers.dump {DUMP_COLUMNS} digits 9",
           f"timestep {dt:.6g}",
           f"thermo_style custom step time {refs}",
           "thermo_modify format float %.9g norm no",

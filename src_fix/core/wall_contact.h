@@ -59,6 +59,7 @@ enum RodChangeRow { DPX, DPY, DPZ, DVX, DVY, DVZ, DWX, DWY, DWZ, DTAU, DCOUNT, R
 // beads; in the first round when it is near or a bead was changed (moved: per bead, 1 = changed)
 struct HandledRod {
   int i, j, m, colour, near;
+  int parity = 0;    // the lower bead ID's parity: the colour while both beads are in the group
 };
 inline bool rod_in_pass(const HandledRod &rod, int pass, const double *moved)
 {

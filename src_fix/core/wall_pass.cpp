@@ -66,14 +66,6 @@ void WallPass::sweep_bead(int i, double p0[3], double tau)
    the rods are done in two colours (the parity of the lower bead ID), each colour's changes
    summed on the beads' owners (reverse comm) before the next, and the two colours twice. */
 
-bool WallPass::rod_far(int i, int m, int j, double R)
-{
-  if (!usecache || m >= ROD_CLEAR_SLOTS) return false;
-  return walls.rod_far(&atoms.rodclear[i][m * WallSweep::ROD_CLEAR], atoms.a.xleg[i],
-                       atoms.a.x[i], atoms.a.xleg[j], atoms.a.x[j], atoms.travel[i],
-                       atoms.travel[j], (double) atoms.tag[j], R);
-}
-
 void WallPass::rod_passes(WallEngine &e, const std::vector<HandledRod> &list)
 {
   const int nlocal = atoms.nlocal;

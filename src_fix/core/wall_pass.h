@@ -7,6 +7,7 @@
 #ifndef VF_WALL_PASS_H
 #define VF_WALL_PASS_H
 
+#include "local_index.h"
 #include "wall_contact.h"
 
 #include <algorithm>
@@ -102,18 +103,27 @@ struct WallPass {
   // way; sets x and (rods) the start and fraction of the last straight leg
   void sweep_bead(int i, double p0[3], double tau);
   // the rod of bond slot m of bead i (to j, radius R) cannot touch a rod edge in this step
-  bool rod_far(int i, int m, int j, double R);
+  bool rod_far(int i, int m, int j, double R)
+  {
+    if (!usecache || m >= ROD_CLEAR_SLOTS) return false;
+    return walls.rod_far(&atoms.rodclear[i][m * WallSweep::ROD_CLEAR], atoms.a.xleg[i],
+                         atoms.a.x[i], atoms.a.xleg[j], atoms.a.x[j], atoms.travel[i],
+                         atoms.travel[j], (double) atoms.tag[j], R);
+  }
   // the rods this rank handles (list), with near = it may reach a rod edge; true if any does.
-  // Engine: the adapter's own WallEngine class, so that its partner lookup (once per rod and
-  // step) is a direct call
-  template <class Engine> bool rod_list(Engine &e, std::vector<HandledRod> &list);
-  // the rod passes of a step (the docs' two colours, twice); list: a work vector
-  template <class Engine> void rod_contacts(Engine &e, std::vector<HandledRod> &list)
+  // relist: the rods are looked up again (the partners, once per rod); else the list of an
+  // earlier step is kept, valid while the engine's local indices and bonds are unchanged (no
+  // neighbour build since). Engine: the adapter's own WallEngine class, so that its partner
+  // lookup is a direct call
+  template <class Engine> bool rod_list(Engine &e, std::vector<HandledRod> &list, bool relist = true);
+  // the rod passes of a step (the docs' two colours, twice); list: the rods of the last step
+  // (relist: see rod_list)
+  template <class Engine> void rod_contacts(Engine &e, std::vector<HandledRod> &list, bool relist = true)
   {
     // first, whether any rod can reach a rod edge in this step at all (rod_far): if none can,
     // the passes would find no touch
     e.forward();
-    const int near = rod_list(e, list) ? 1 : 0;
+    const int near = rod_list(e, list, relist) ? 1 : 0;
     if (e.max_all(near)) rod_passes(e, list);
   }
   // moving walls (wall_sweep.h): the group's owned beads' step t0 -> t1 into the wall's body
@@ -136,20 +146,29 @@ struct WallPass {
   bool rod_one(const HandledRod &rod, bool far);
 };
 
-template <class Engine> bool WallPass::rod_list(Engine &e, std::vector<HandledRod> &list)
+template <class Engine>
+bool WallPass::rod_list(Engine &e, std::vector<HandledRod> &list, bool relist)
 {
-  list.clear();
-  int near = 0;
-  for (int i = 0; i < atoms.nlocal; i++) {
-    if (!(atoms.mask[i] & atoms.groupbit)) continue;
-    for (int m = 0; m < atoms.num_bond[i]; m++) {
-      const int j = e.partner(i, m);
-      if (j < 0) continue;
-      const double R = contacts.rod_radius(atoms.a.radius[i], atoms.a.radius[j]);
-      const int isnear = rod_far(i, m, j, R) ? 0 : 1;
-      near |= isnear;
-      list.push_back({i, j, m, (int) (std::min(atoms.tag[i], atoms.tag[j]) % 2), isnear});
+  if (relist) {
+    list.clear();
+    for (int i = 0; i < atoms.nlocal; i++) {
+      if (!(atoms.mask[i] & atoms.groupbit)) continue;
+      for (int m = 0; m < atoms.num_bond[i]; m++) {
+        const int j = e.partner(i, m);
+        if (j < 0) continue;
+        const int parity = (int) (std::min(atoms.tag[i], atoms.tag[j]) % 2);
+        list.push_back({i, j, m, parity, 0, parity});
+      }
     }
+  }
+  int near = 0;
+  for (HandledRod &rod : list) {
+    // a bead that left the group (between two neighbour builds) takes its rods out of the passes
+    const bool in = (atoms.mask[rod.i] & atoms.mask[rod.j] & atoms.groupbit) != 0;
+    rod.colour = in ? rod.parity : -1;
+    const double R = contacts.rod_radius(atoms.a.radius[rod.i], atoms.a.radius[rod.j]);
+    rod.near = in && !rod_far(rod.i, rod.m, rod.j, R) ? 1 : 0;
+    near |= rod.near;
   }
   return near != 0;
 }

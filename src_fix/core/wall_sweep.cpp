@@ -298,22 +298,13 @@ double WallSweep::sweep(SweepBead &b, BeadCache &bc, double p0[3], double tau, d
   return std::max(tau, 0.0);
 }
 
-/* ----------------------------------------------------------------------
-   The rod's axis stays in the hull of its beads' legs, so within h (the largest distance of the
-   four leg ends from the rod's reference point c) of c; the cached clearance is a lower bound
-   of the distance from c to every rod edge. The margin keeps every case in which
-   sweep_capsule_edge could report a touch (gap below its tolerance, or 200 advances of less
-   than 1/150 of the step) on the full test, so skipping changes no result.
-------------------------------------------------------------------------- */
-
-bool WallSweep::rod_far(double *rc, const double a0[3], const double a1[3], const double b0[3],
-                        const double b1[3], double travel_i, double travel_j, double tag, double R)
+// the clearance row of rod_far (wall_sweep.h) rebuilt: the largest distance h of the legs' ends
+// from their centre c, and the nearest rod edge to c within h + R + skin
+bool WallSweep::rod_far_rebuild(double *rc, const double a0[3], const double a1[3],
+                                const double b0[3], const double b1[3], double travel_i,
+                                double travel_j, double tag, double R, double v2)
 {
   const double *pt[4] = {a0, a1, b0, b1};
-  double da[3], db[3];
-  sub3(pt[1], pt[0], da);
-  sub3(pt[3], pt[2], db);
-  const double v2 = std::max(dot3(da, da), dot3(db, db));    // largest leg, squared
   auto spread = [&](const double c[3]) {
     double h2 = 0.0;
     for (auto p : pt) {
@@ -323,17 +314,6 @@ bool WallSweep::rod_far(double *rc, const double a0[3], const double a1[3], cons
     }
     return std::sqrt(h2);
   };
-  if (rc[RCTAG] == tag) {
-    // no point of either bead's path has moved farther from c than its path length since the
-    // reference (travel), so the axis stays within RHALF + grow of c
-    const double grow = std::max(travel_i - rc[RTI], travel_j - rc[RTJ]);
-    if (grow >= 0.0) {
-      // far: the gap left, clear - RHALF - grow - R, exceeds both margins (without a sqrt)
-      const double slack = rc[RCLEAR] * (1.0 - 1e-9) - rc[RHALF] - grow - R;
-      if (slack > 2e-6 * R && v2 < 22500.0 * slack * slack) return true;
-      if (grow <= skin) return false;    // near an edge, not moved enough to rebuild
-    }
-  }
   const double gmin = std::max(2e-6 * R, std::sqrt(v2) / 150.0);
   double c[3];
   for (int k = 0; k < 3; k++) c[k] = 0.25 * (pt[0][k] + pt[1][k] + pt[2][k] + pt[3][k]);

@@ -116,6 +116,7 @@ class WallSweep {
   // both beads' path lengths; tag: bead j's ID) can reach no rod edge in this step, with the
   // cached clearance row rc (RodClear; rebuilt when the beads have moved the skin).
   enum RodClear { RCX, RCY, RCZ, RCLEAR, RHALF, RCTAG, RTI, RTJ, ROD_CLEAR };
+  // (inline: asked for every rod at every step; the row's rebuild is rod_far_rebuild)
   bool rod_far(double *rc, const double a0[3], const double a1[3], const double b0[3],
                const double b1[3], double travel_i, double travel_j, double tag, double R);
   // the rod's axis swept over the legs a0 -> a1, b0 -> b1: its first touch with a rod edge at
@@ -136,6 +137,10 @@ class WallSweep {
   double diag_ = 0.0;            // the diagonal of the mesh's bounding box
   std::vector<int> cand_;        // the candidate triangles of the last query
   bool outside_box(int t, const double lo[3], const double hi[3]) const;
+  // rod_far with the clearance row rc rebuilt around the legs (v2: the larger leg, squared)
+  bool rod_far_rebuild(double *rc, const double a0[3], const double a1[3], const double b0[3],
+                       const double b1[3], double travel_i, double travel_j, double tag,
+                       double R, double v2);
   // the triangles (into cand_) the sphere of radius R swept from p0 over d can touch; radius:
   // the bead's own radius (the list's reach)
   void candidates(BeadCache &c, const double p0[3], const double d[3], double R, double radius);
@@ -195,6 +200,33 @@ inline bool WallSweep::step_is_free(const BeadCache &bc, const double p0[3], con
   const double r2 = std::max(dot3(a, a), dot3(b, b));
   const double reach = (radius * rfac + std::sqrt(r2)) * (1.0 + 1e-9);
   return r2 <= skin * skin && dot3(d, d) <= skin * skin && (count == 0 || bc.dist[0] > reach);
+}
+
+/* The rod's axis stays in the hull of its beads' legs, so within h (the largest distance of the
+   four leg ends from the rod's reference point c) of c; the cached clearance is a lower bound
+   of the distance from c to every rod edge. The margin keeps every case in which
+   sweep_capsule_edge could report a touch (gap below its tolerance, or 200 advances of less
+   than 1/150 of the step) on the full test, so skipping changes no result. */
+inline bool WallSweep::rod_far(double *rc, const double a0[3], const double a1[3],
+                               const double b0[3], const double b1[3], double travel_i,
+                               double travel_j, double tag, double R)
+{
+  double da[3], db[3];
+  sub3(a1, a0, da);
+  sub3(b1, b0, db);
+  const double v2 = std::max(dot3(da, da), dot3(db, db));    // largest leg, squared
+  if (rc[RCTAG] == tag) {
+    // no point of either bead's path has moved farther from c than its path length since the
+    // reference (travel), so the axis stays within RHALF + grow of c
+    const double grow = std::max(travel_i - rc[RTI], travel_j - rc[RTJ]);
+    if (grow >= 0.0) {
+      // far: the gap left, clear - RHALF - grow - R, exceeds both margins (without a sqrt)
+      const double slack = rc[RCLEAR] * (1.0 - 1e-9) - rc[RHALF] - grow - R;
+      if (slack > 2e-6 * R && v2 < 22500.0 * slack * slack) return true;
+      if (grow <= skin) return false;    // near an edge, not moved enough to rebuild
+    }
+  }
+  return rod_far_rebuild(rc, a0, a1, b0, b1, travel_i, travel_j, tag, R, v2);
 }
 
 }    // namespace vf

@@ -18,6 +18,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "utils.h"
 
@@ -65,7 +66,6 @@ FixBeadRod::FixBeadRod(LAMMPS *lmp, int narg, char **arg) :
   restore_mode = -1;
   announced = 0;
   axis_wanted = 0;
-  links_ready = 0;
 
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "Fix beadrod needs bonds: use atom_style bpm/sphere or hybrid bond sphere");
@@ -482,7 +482,7 @@ void FixBeadRod::restore_from_restart()
 
 bool FixBeadRod::check_topology()
 {
-  links_ready = 0;    // a cut changes the partners
+  links_key.reset();    // a cut changes the partners
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
@@ -628,19 +628,30 @@ int FixBeadRod::partner(int i, int which)
 void FixBeadRod::refresh_axes()
 {
   double **x = atom->x;
-  links.assign(2 * (size_t) atom->nlocal, -1);
+  find_links();
   for (int i = 0; i < atom->nlocal; i++) {
     axis[i][0] = axis[i][1] = axis[i][2] = 0.0;
     carried[i] = 0.0;
     if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
-    const int h = partner(i, PREV), j = partner(i, NEXT);
-    links[2 * i] = h;
-    links[2 * i + 1] = j;
+    const int h = links[2 * i], j = links[2 * i + 1];
     vf::sub3(x[j >= 0 ? j : i], x[h >= 0 ? h : i], axis[i]);
     vf::normalize3(axis[i]);
     carried[i] = 0.5 * (bead[i][LPREV] + bead[i][LNEXT]);
   }
-  links_ready = 1;
+}
+
+// the rod partners of the owned beads, looked up when the local indices may have changed
+void FixBeadRod::find_links()
+{
+  const vf::LocalIndexKey key{(long long) neighbor->ncalls, (long long) atom->nbonds,
+                              atom->nlocal, atom->nlocal + atom->nghost};
+  if (!links_key.changed(key)) return;
+  links.assign(2 * (size_t) atom->nlocal, -1);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
+    links[2 * i] = partner(i, PREV);
+    links[2 * i + 1] = partner(i, NEXT);
+  }
 }
 
 // dim 2: per-atom array (3 columns), dim 1: per-atom vector or global vector (dt_stable, 2)
@@ -731,13 +742,10 @@ void FixBeadRod::evaluate(bool guards)
   double *energy = book.energy;
   energy[0] = energy[1] = energy[2] = energy[3] = 0.0;
 
-  // the partners found by this step's refresh_axes (pre_force), if any
-  const bool linked = links_ready && links.size() == 2 * (size_t) nlocal;
-  links_ready = 0;
+  find_links();
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
-    const int j = linked ? links[2 * i + 1] : partner(i, NEXT);
-    const int h = linked ? links[2 * i] : partner(i, PREV);
+    const int j = links[2 * i + 1], h = links[2 * i];
     vf::bead_loads(mat, arrays, i, h, j, energy);
     if (guards && j >= 0) check_strain(i, j);
   }

@@ -11,6 +11,7 @@
 #include "beadrod_options.h"
 #include "fiber_terms.h"
 #include "fiber_topology.h"
+#include "local_index.h"
 #include "rest_state.h"
 #include "stability.h"
 
@@ -68,10 +69,11 @@ class FixBeadRod : public Fix {
   double rodmax, rodmin;                             // longest, shortest rest rod length
   bigint natoms_known, nbonds_known;                 // system size when topology was checked
   int axis_wanted;        // a fluid-load fix asked for bead_axis: refresh it every step
-  // rod partners (PREV, NEXT local indices) of the owned beads found by refresh_axes in
-  // pre_force, used once by the same step's evaluate (links_ready), -1 without a rod
+  // rod partners (PREV, NEXT local indices) of the owned beads, -1 without a rod: looked up
+  // again after a neighbour build or a cut (links_key, find_links)
   std::vector<int> links;
-  int links_ready;
+  vf::LocalIndexKey links_key;
+  void find_links();
   double **axis;          // per-atom unit tangent (extract "bead_axis")
   double *carried;        // per-atom fiber length carried (extract "bead_length")
 

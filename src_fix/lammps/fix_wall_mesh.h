@@ -102,6 +102,7 @@ class FixWallMesh : public Fix {
   double **cdist, **cref, **rodclear;
   double *travel;    // per bead: path length swept so far (rods: how far a rod can have moved)
   std::vector<vf::HandledRod> rodlist;    // rod_contacts: the rods this rank handles
+  vf::LocalIndexKey rodkey;    // what rodlist was made for
   void clear_caches(int i);
 
   void grow_rod_buffers();

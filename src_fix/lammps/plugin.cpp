@@ -6,6 +6,7 @@
 
 #include "fix_beadrod.h"
 #include "fix_cfd_drag.h"
+#include "fix_trajectory.h"
 #include "fix_wall_mesh.h"
 
 using namespace LAMMPS_NS;
@@ -60,4 +61,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                &create_fix<FixCfdDrag>);
   register_fix(reg, lmp, handle, "wall/mesh", "STL walls with the bead impact model (vortexfiber)",
                &create_fix<FixWallMesh>);
+  register_fix(reg, lmp, handle, "trajectory",
+               "the text of dump custom, sorted by ID, with faster number formatting (vortexfiber)",
+               &create_fix<FixTrajectory>);
 }

@@ -21,6 +21,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include "vec3.h"
@@ -367,7 +368,9 @@ void FixWallMesh::post_integrate()
   p.sweep_beads();
   if (rods_active) {
     Engine engine(this);
-    p.rod_contacts(engine, rodlist);
+    const vf::LocalIndexKey key{(long long) neighbor->ncalls, (long long) atom->nbonds, atom->nlocal,
+                             atom->nlocal + atom->nghost};
+    p.rod_contacts(engine, rodlist, rodkey.changed(key));
   }
   if (motion.moving()) step_to_world(wall_time);
   if (hertz()) stop_on_hertz_error();

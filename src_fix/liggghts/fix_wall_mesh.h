@@ -84,6 +84,7 @@ class FixWallMesh : public Fix {
   int nmax_rod;
   double **xleg, *legtau, **dbuf, *rodmoved, **rodstate, **rodclear;
   std::vector<vf::HandledRod> rodlist;
+  vf::LocalIndexKey rodkey;    // what rodlist was made for
   void grow_rod_buffers();
   class Engine;    // the rod passes' communication and partner lookup (vf::WallEngine)
   int partner(int i, int m);

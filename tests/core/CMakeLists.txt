@@ -3,7 +3,7 @@
 set(VF_CORE_TESTS test_beadrod test_fluid_drag test_registries test_impact test_stability
   test_field_dispersion test_trimesh test_orientation test_wall_motion test_rest_state
   test_bead_fluid test_wall_sweep test_rest_exchange test_wall_contact test_fiber_topology
-  test_beadrod_book test_wall_pass)
+  test_beadrod_book test_wall_pass test_trajectory_text)
 foreach(t ${VF_CORE_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE vortexfiber_core)

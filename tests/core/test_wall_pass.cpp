@@ -1,7 +1,8 @@
 // Core unit tests of fix wall/mesh's passes over its beads (src_fix/core/wall_pass.*):
 //  - the pass selection of the rod passes (rod_in_pass): which rods run in which of the four
 //    passes, by colour, near and changed beads;
-//  - the rod list (rod_list): colour from the lower ID, near from the cached rod clearance;
+//  - the rod list (rod_list): colour from the lower ID, near from the cached rod clearance; a
+//    kept list (no partner lookup; beads out of the group leave the passes) and its key;
 //  - the rod passes (rod_contacts) with a recording engine: no rod near: one forward comm and
 //    no pass; rods near without impacts: the first round only; the changes of one touching rod
 //    (back to the touch, the rest of the leg) and of two (the bead stays at its leg's start),
@@ -141,7 +142,12 @@ struct Engine : WallEngine {
     nmax++;
     return n;
   }
-  int partner(int i, int m) override { return m == 0 ? i + 1 : -1; }
+  int npartner = 0;
+  int partner(int i, int m) override
+  {
+    npartner++;
+    return m == 0 ? i + 1 : -1;
+  }
 };
 
 void test_pass_selection()
@@ -206,6 +212,25 @@ void test_rod_list()
   b.travel[1] = b.travel[2] = 1.0;    // moved far: the clearances are rebuilt
   CHECK(p.rod_list(e, list));
   CHECK(list.size() == 2 && list[1].near == 1);
+  // the list kept (no neighbour build since): no partner lookup, near asked again; a bead that
+  // left the group takes its rods out of the passes (colour -1, not near), back when it returns
+  const int looked = e.npartner;
+  CHECK(p.rod_list(e, list, false));
+  CHECK(e.npartner == looked && list.size() == 2 && list[1].near == 1 && list[1].colour == 1);
+  b.mask[2] = 0;
+  CHECK(!p.rod_list(e, list, false));
+  CHECK(list[1].colour == -1 && list[1].near == 0 && list[0].colour == 0);
+  b.mask[2] = 1;
+  CHECK(p.rod_list(e, list, false));
+  CHECK(list[1].colour == 1 && list[1].near == 1 && e.npartner == looked);
+  // the key of a kept list: changed by a neighbour build, the bonds or the atom counts
+  LocalIndexKey key;
+  CHECK(key.changed({5, 10, 100, 120}));
+  CHECK(!key.changed({5, 10, 100, 120}));
+  CHECK(key.changed({6, 10, 100, 120}) && key.changed({6, 9, 100, 120}));
+  CHECK(key.changed({6, 9, 99, 120}) && key.changed({6, 9, 99, 121}));
+  key.reset();
+  CHECK(key.changed({6, 9, 99, 121}));
   // the bond slot beyond the cached ones and the cache off: never far
   WallPass q = make_pass(c, ws, motion, R, msg, b, false);
   CHECK(!q.rod_far(0, 0, 1, RAD));

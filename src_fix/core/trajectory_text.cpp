@@ -1,0 +1,101 @@
+// fix trajectory's text (trajectory_text.h)
+#include "trajectory_text.h"
+
+#include <algorithm>
+#include <charconv>
+#include <numeric>
+
+namespace vf {
+
+const Registry<TrajColumn> &trajectory_columns()
+{
+  static const Registry<TrajColumn> table(
+      "trajectory column",
+      {{"id", TrajField::ID, true},        {"mol", TrajField::MOL, true},
+       {"type", TrajField::TYPE, true},    {"mass", TrajField::MASS, false},
+       {"diameter", TrajField::DIAMETER, false}, {"radius", TrajField::RADIUS, false},
+       {"x", TrajField::X, false},         {"y", TrajField::Y, false},
+       {"z", TrajField::Z, false},         {"vx", TrajField::VX, false},
+       {"vy", TrajField::VY, false},       {"vz", TrajField::VZ, false},
+       {"fx", TrajField::FX, false},       {"fy", TrajField::FY, false},
+       {"fz", TrajField::FZ, false},       {"omegax", TrajField::OMEGAX, false},
+       {"omegay", TrajField::OMEGAY, false}, {"omegaz", TrajField::OMEGAZ, false},
+       {"tqx", TrajField::TQX, false},     {"tqy", TrajField::TQY, false},
+       {"tqz", TrajField::TQZ, false}});
+  return table;
+}
+
+namespace {
+
+void put_int(std::string &out, long long v)
+{
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+// printf's %.<digits>g
+void put_general(std::string &out, double v, int digits)
+{
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
+  out.append(buf, r.ptr);
+}
+
+// printf's %-1.16e
+void put_bound(std::string &out, double v)
+{
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, 16);
+  out.append(buf, r.ptr);
+}
+
+}    // namespace
+
+void trajectory_header(std::string &out, long long step, long long natoms,
+                       const std::string bounds[3], const double lo[3], const double hi[3],
+                       const std::vector<const TrajColumn *> &cols)
+{
+  out += "ITEM: TIMESTEP\n";
+  put_int(out, step);
+  out += "\nITEM: NUMBER OF ATOMS\n";
+  put_int(out, natoms);
+  out += "\nITEM: BOX BOUNDS " + bounds[0] + " " + bounds[1] + " " + bounds[2] + "\n";
+  for (int d = 0; d < 3; d++) {
+    put_bound(out, lo[d]);
+    out += ' ';
+    put_bound(out, hi[d]);
+    out += '\n';
+  }
+  out += "ITEM: ATOMS";
+  for (const TrajColumn *c : cols) {
+    out += ' ';
+    out += c->name;
+  }
+  out += '\n';
+}
+
+void trajectory_rows(std::string &out, const double *rows, const std::vector<int> &order,
+                     const std::vector<const TrajColumn *> &cols, int digits)
+{
+  const size_t ncol = cols.size();
+  for (const int k : order) {
+    const double *r = rows + ncol * (size_t) k;
+    for (size_t c = 0; c < ncol; c++) {
+      if (c) out += ' ';
+      if (cols[c]->integer) put_int(out, (long long) r[c]);
+      else put_general(out, r[c], digits);
+    }
+    out += '\n';
+  }
+}
+
+std::vector<int> order_by_id(const std::vector<double> &ids)
+{
+  std::vector<int> order(ids.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });
+  return order;
+}
+
+}    // namespace vf
