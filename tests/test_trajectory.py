@@ -1,8 +1,9 @@
 """fix trajectory writes the bytes of dump custom (sort id, format float %.<D>g) on 1 and 2
-ranks, over two runs, for a group and every column; bad input stops with a message that names
+ranks (PyPI and Debian LAMMPS), over two runs, for a group and every column; bad input stops with a message that names
 it; a force fix defined after it is warned about (docs/fix_trajectory.md)."""
 from __future__ import annotations
 
+import pathlib
 import re
 
 import pytest
@@ -11,7 +12,7 @@ from vortexfiber import run
 
 COLUMNS = "id mol type mass diameter radius x y z vx vy vz fx fy fz omegax omegay omegaz tqx tqy tqz"
 
-# 40 spheres in a box periodic in x and y, falling under gravity with a drag, spinning; the two
+# 64 spheres in a box periodic in x and y, falling under gravity with a drag, spinning; the two
 # outputs every 7 steps over two runs (the second starts on a multiple of 7, at step 70)
 SCRIPT = """
 units si
@@ -20,12 +21,13 @@ atom_modify map array
 boundary p p m
 region box block 0 1e-3 0 1e-3 0 1e-3
 create_box 2 box
-create_atoms 1 random 40 4711 NULL overlap 5e-5 maxtry 200
+lattice sc 2.5e-4 origin 0.5 0.5 0.5
+create_atoms 1 box
 set group all type/fraction 2 0.5 77
 set group all diameter 2e-5
 set group all density 1500
-set atom 1*20 mol 1
-set atom 21*40 mol 2
+set atom 1*32 mol 1
+set atom 33*64 mol 2
 variable vx atom 0.3*sin(1e4*y)
 variable vy atom 0.2*cos(2e4*x)
 variable w atom 1e3*sin(3e4*z)
@@ -47,13 +49,19 @@ run 35
 """
 
 
+DEBIAN = pytest.mark.skipif(not pathlib.Path("/usr/lib/x86_64-linux-gnu/liblammps.so.0").is_file(),
+                            reason="Debian's LAMMPS is not installed (apt-get install lammps liblammps-dev libfmt-dev)")
+
+
 def write_input(path, fixes):
     path.write_text(SCRIPT.replace("FIXES", fixes))
     return path
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_same_bytes_as_dump_custom(tmp_path, nprocs):
+@pytest.mark.parametrize("engine, nprocs", [("pypi", 1), ("pypi", 2),
+                                            pytest.param("debian", 1, marks=DEBIAN),
+                                            pytest.param("debian", 2, marks=DEBIAN)])
+def test_same_bytes_as_dump_custom(tmp_path, engine, nprocs):
     fixes = "\n".join([
         f"dump d all custom 7 dump.txt {COLUMNS}",
         "dump_modify d sort id format float %.9g",
@@ -63,9 +71,9 @@ def test_same_bytes_as_dump_custom(tmp_path, nprocs):
         "fix traj6 half trajectory 10 traj6.txt id type x vz fz",
     ])
     inp = write_input(tmp_path / "in.traj", fixes)
-    proc = run.run_script(inp, nprocs=nprocs, cwd=tmp_path, log=str(tmp_path / "log"))
+    proc = run.run_script(inp, nprocs=nprocs, cwd=tmp_path, log=str(tmp_path / "log"), engine=engine)
     assert "WARNING: Fix trajectory" not in proc.stdout
-    for mine, theirs, frames, atoms in (("traj.txt", "dump.txt", 16, 40), ("traj6.txt", "dump6.txt", 11, 26)):
+    for mine, theirs, frames, atoms in (("traj.txt", "dump.txt", 16, 64), ("traj6.txt", "dump6.txt", 11, 26)):
         a, b = (tmp_path / mine).read_bytes(), (tmp_path / theirs).read_bytes()
         assert a == b
         text = a.decode()
