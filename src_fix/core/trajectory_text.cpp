@@ -27,19 +27,24 @@ const Registry<TrajColumn> &trajectory_columns()
 
 namespace {
 
-void put_int(std::string &out, long long v)
+// the longest text of one number: "-1.2345678901234567e-308"
+constexpr size_t NUMBER_MAX = 32;
+
+char *put_int(char *q, long long v)
 {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  return std::to_chars(q, q + NUMBER_MAX, v).ptr;
 }
 
-// printf's %.<digits>g
-void put_general(std::string &out, double v, int digits)
+void put_int(std::string &out, long long v)
 {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
-  out.append(buf, r.ptr);
+  char buf[NUMBER_MAX];
+  out.append(buf, put_int(buf, v));
+}
+
+// printf's %.<digits>g (to_chars with a precision is exact, as printf)
+char *put_general(char *q, double v, int digits)
+{
+  return std::to_chars(q, q + NUMBER_MAX, v, std::chars_format::general, digits).ptr;
 }
 
 // printf's %-1.16e
@@ -79,15 +84,19 @@ void trajectory_rows(std::string &out, const double *rows, const std::vector<int
                      const std::vector<const TrajColumn *> &cols, int digits)
 {
   const size_t ncol = cols.size();
+  // written in place: room for the longest numbers, cut to the text's length at the end
+  const size_t start = out.size();
+  out.resize(start + order.size() * (ncol * (NUMBER_MAX + 1) + 1));
+  char *q = &out[start];
   for (const int k : order) {
     const double *r = rows + ncol * (size_t) k;
     for (size_t c = 0; c < ncol; c++) {
-      if (c) out += ' ';
-      if (cols[c]->integer) put_int(out, (long long) r[c]);
-      else put_general(out, r[c], digits);
+      if (c) *q++ = ' ';
+      q = cols[c]->integer ? put_int(q, (long long) r[c]) : put_general(q, r[c], digits);
     }
-    out += '\n';
+    *q++ = '\n';
   }
+  out.resize((size_t) (q - out.data()));
 }
 
 std::vector<int> order_by_id(const std::vector<double> &ids)

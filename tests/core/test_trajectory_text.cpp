@@ -1,11 +1,14 @@
 // Core unit tests of fix trajectory's text (src_fix/core/trajectory_text.*): numbers as printf's
-// %.<D>g (every digit count, negative zero, tiny, huge, integral values) and %-1.16e, the
+// %.<D>g (every digit count, negative zero, tiny, huge, integral values, next to rounding
+// midpoints) and %-1.16e, the
 // header and the rows in ID order, the column registry's names and message.
 #include "check.h"
 #include "trajectory_text.h"
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -39,6 +42,47 @@ void test_numbers()
         std::printf("%.17g with %d digits: %s, printf %s\n", v, digits, out.c_str(),
                     printf_g(v, digits).c_str());
     }
+  CHECK(bad == 0);
+}
+
+// the values next to a rounding midpoint of D digits (the midpoint's nearest double and its two
+// neighbours, which round down, up or tie), values that round up to the next power of ten, and
+// random bits at every exponent
+void test_midpoints()
+{
+  const TrajColumn *x = trajectory_columns().find("x");
+  std::vector<const TrajColumn *> cols = {x};
+  std::mt19937_64 gen(11);
+  std::uniform_int_distribution<long long> mant(0, 999999999999999LL);
+  std::uniform_int_distribution<int> expo(-320, 308);
+  int bad = 0, checked = 0;
+  auto check = [&](double v, int digits) {
+    std::string out;
+    trajectory_rows(out, &v, {0}, cols, digits);
+    checked++;
+    if (out != printf_g(v, digits) + "\n" && bad++ < 5)
+      std::printf("%.17g with %d digits: %s, printf %s\n", v, digits, out.c_str(),
+                  printf_g(v, digits).c_str());
+  };
+  for (int digits = 1; digits <= 16; digits++)
+    for (int k = 0; k < 4000; k++) {
+      // a midpoint: D random digits, then a 5, at a random exponent
+      char text[64];
+      const long long m = mant(gen) % (long long) std::pow(10.0, digits);
+      std::snprintf(text, sizeof text, "%s%0*lld5e%d", k % 2 ? "-" : "", digits, m, expo(gen));
+      const double v = std::strtod(text, nullptr);
+      for (double w : {v, std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY)}) check(w, digits);
+      // 9...9 followed by a digit: rounds up to a power of ten (or stays)
+      std::snprintf(text, sizeof text, "%.*s%de%d", digits, "99999999999999999", k % 10,
+                    expo(gen) % 300);
+      check(std::strtod(text, nullptr), digits);
+      // random bits
+      uint64_t bits = gen();
+      double r;
+      std::memcpy(&r, &bits, sizeof r);
+      if (std::isfinite(r)) check(r, digits);
+    }
+  CHECK(checked > 200000);
   CHECK(bad == 0);
 }
 
@@ -80,6 +124,7 @@ void test_registry()
 int main()
 {
   test_numbers();
+  test_midpoints();
   test_frame();
   test_registry();
   return vf_test::finish("test_trajectory_text");
