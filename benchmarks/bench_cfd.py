@@ -7,11 +7,15 @@
    exported before that existed).
 2. ``--conditions DIR...``: one row per condition (geometry, cost, characteristic speeds, suction,
    counterflow, Mach number).
+   With ``--radial`` the sections are split into rings of 0.2 mm about the axis, to show where
+   two meshes differ: per ring the mean speed of each folder and its share of the section's gap
+   between the first and the last folder (0.1 mm field grid).
 3. ``--drag-cost``: the cost of fix cfd/drag in the nozzle scene (condition B, first ``--steps``
    steps) on the shipped CFD grid against the surrogate grid, alternating, in one process.
 
     PYTHONPATH=python python benchmarks/bench_cfd.py --study cfd-B-coarse cfd-B-medium cfd-B-fine
     PYTHONPATH=python python benchmarks/bench_cfd.py --on-mesh --study cfd-B-coarse cfd-B-medium cfd-B-fine
+    PYTHONPATH=python python benchmarks/bench_cfd.py --radial --study cfd-B-fine cfd-B-extrafine
     PYTHONPATH=python python benchmarks/bench_cfd.py --drag-cost --steps 3000
     PYTHONPATH=python python benchmarks/bench_cfd.py --conditions cfd/cfd-A cfd/cfd-B ... cfd/cfd-G
 """
@@ -24,6 +28,8 @@ import statistics
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 from vortexfiber import cfd, scene
 
@@ -74,6 +80,39 @@ def study(dirs: list[str], on_mesh: bool = False) -> None:
               f"{'-' if mem is None else f'{mem:.0f}'} | {s['characteristic_speed_m_s']['monitor_tip_zone']:.1f} | "
               f"{s['characteristic_speed_m_s']['grid_tip_zone']:.1f} | "
               + " | ".join(f"{sec[y]:.1f}" for y in ref) + f" | {dev:.1%} |")
+
+
+def radial(dirs: list[str], ring_mm: float = 0.2) -> None:
+    """Per cross-section, the mean speed in rings about the axis for each folder's field grid, and
+    each ring's share of the gap between the first and the last folder's section means (in % of
+    the last's): the shares of a section add up to its gap. The meshes' walls differ a little,
+    so the rings' point counts may too (given per folder)."""
+    from vortexfiber.cfd.export import load_compact
+    grids = [load_compact(Path(d) / "field.npz") for d in dirs]
+    names = [Path(d).name for d in dirs]
+    for y in cfd.SECTIONS_MM:
+        rows, means = [], []
+        for g in grids:
+            ax = g.axes()
+            j = int(np.argmin(np.abs(ax[1] - y * 1e-3)))
+            xx, zz = np.meshgrid(ax[0], ax[2], indexing="ij")
+            ring = (np.hypot(xx, zz) * 1e3 / ring_mm).astype(int)
+            m = g.mask[:, j, :] > 0.5
+            sp = np.linalg.norm(g.velocity[:, j, :], axis=-1)
+            rows.append((ring[m], sp[m]))
+            means.append(float(sp[m].mean()))
+        print(f"\ny = {y:+.1f} mm: section means " + ", ".join(f"{a} {m:.1f}" for a, m in zip(names, means))
+              + f" m/s; gap {names[0]} - {names[-1]}: {(means[0] - means[-1]) / means[-1]:+.1%}")
+        print("| ring r (mm) | points | " + " | ".join(f"{a} (m/s)" for a in names) + " | share of the gap |")
+        print("|---|---:|" + "---:|" * len(names) + "---:|")
+        for k in np.unique(np.concatenate([r for r, _ in rows])):
+            sums = [float(sp[r == k].sum()) for r, sp in rows]
+            pts = [int((r == k).sum()) for r, _ in rows]
+            v = [sm / p if p else float("nan") for sm, p in zip(sums, pts)]
+            # the ring's part of each section mean; their differences add up to the gap
+            share = (sums[0] / len(rows[0][0]) - sums[-1] / len(rows[-1][0])) / means[-1]
+            print(f"| {k * ring_mm:.1f}-{(k + 1) * ring_mm:.1f} | {' / '.join(map(str, pts))} | "
+                  + " | ".join(f"{a:.1f}" for a in v) + f" | {share:+.1%} |")
 
 
 def conditions(dirs: list[str]) -> None:
@@ -140,12 +179,16 @@ def main() -> None:
     ap.add_argument("--study", nargs="+", default=None)
     ap.add_argument("--on-mesh", action="store_true",
                     help="with --study: the cross-sections averaged on the CFD meshes, not on the field grid")
+    ap.add_argument("--radial", action="store_true",
+                    help="with --study: the sections in rings about the axis (where the meshes differ)")
     ap.add_argument("--conditions", nargs="+", default=None, help="finished cfd folders, one row each")
     ap.add_argument("--drag-cost", action="store_true")
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
-    if args.study:
+    if args.study and args.radial:
+        radial(args.study)
+    elif args.study:
         study(args.study, args.on_mesh)
     if args.conditions:
         conditions(args.conditions)

@@ -9,13 +9,14 @@ fiber). One fiber without contact (no pair style) in the same box is the peer of
 bead-step; the largest case without this project's fixes (LAMMPS's pair, neighbour lists,
 communication and integration alone) is the peer of the 2-rank speed-up.
 
-Each case runs ``--steps`` steps under ``lmp`` (``mpirun -np 2 lmp`` for 2 ranks) from the
-written scene; the cases alternate within a round and the rounds repeat them; a case's time is
+Each case runs ``--steps`` steps, and at least ``--min-bead-steps`` bead-steps (the single
+fiber's 200 steps alone would be a 13 ms loop), under ``lmp`` (``mpirun -np 2 lmp`` for 2 ranks)
+from the written scene; the cases alternate within a round and the rounds repeat them; a case's time is
 the median over the rounds of LAMMPS's ``Loop time`` (wall clock of the run, without setup).
 Memory: the largest resident set of one rank (``ru_maxrss`` of the LAMMPS processes), and
 LAMMPS's own ``Per MPI rank memory allocation``.
 
-    PYTHONPATH=python python benchmarks/bench_many_fibers.py [--quick] [--fibers 10 100 1000] [--steps 200] [--rounds 3]
+    PYTHONPATH=python python benchmarks/bench_many_fibers.py [--quick] [--fibers 10 100 1000] [--steps 200] [--rounds 3] [--min-bead-steps 2000000]
 """
 from __future__ import annotations
 
@@ -77,14 +78,25 @@ def lammps_only(files) -> None:
     (files.folder / "in.lammps_only").write_text("\n".join(lines) + "\n")
 
 
-def measure(fibers, steps: int, rounds: int, tmp: Path, peer_lammps: bool = True) -> tuple[dict, float]:
+BEADS_PER_FIBER = 109
+
+
+def case_steps(n_fibers: int, steps: int, min_bead_steps: int) -> int:
+    return max(steps, -(-min_bead_steps // (n_fibers * BEADS_PER_FIBER)))
+
+
+def measure(fibers, steps: int, rounds: int, tmp: Path, peer_lammps: bool = True,
+            min_bead_steps: int = 0) -> tuple[dict, float]:
     """Cost per bead-step and memory of each case on 1 and 2 ranks. Returns the rows (by case
     name) and the single fiber's cost (s per bead-step, 1 rank)."""
-    cases = {("1 fiber, no contact", 1): box_scene(1, False, steps)}
+    nsteps = {n: case_steps(n, steps, min_bead_steps) for n in [1] + list(fibers)}
+    cases = {("1 fiber, no contact", 1): box_scene(1, False, nsteps[1])}
     for n in fibers:
-        cases[(f"{n} fibers", n)] = box_scene(n, True, steps)
+        cases[(f"{n} fibers", n)] = box_scene(n, True, nsteps[n])
     written = {k: sc.write(tmp / sc.name) for k, sc in cases.items()}
     beads = {k: sum(f["beads"] for f in w.info()["fibers"]) for k, w in written.items()}
+    if any(b != k[1] * BEADS_PER_FIBER for k, b in beads.items()):
+        raise RuntimeError(f"expected {BEADS_PER_FIBER} beads per fiber, the scenes have {beads}")
     runs = [(k, "in.scene") for k in written]
     if peer_lammps:
         big = ("%d fibers" % max(fibers), max(fibers))
@@ -99,25 +111,25 @@ def measure(fibers, steps: int, rounds: int, tmp: Path, peer_lammps: bool = True
             times[(k, inp, np)].append(res["loop"])
             mem[(k, inp, np)] = res
     one = ("1 fiber, no contact", 1)
-    peer = statistics.median(times[(one, "in.scene", 1)]) / (steps * beads[one])
+    peer = statistics.median(times[(one, "in.scene", 1)]) / (nsteps[1] * beads[one])
     out = {}
     for k, inp in runs:
         name = k[0] if inp == "in.scene" else k[0] + ", LAMMPS's parts only"
-        t1 = statistics.median(times[(k, inp, 1)]) / (steps * beads[k])
-        t2 = statistics.median(times[(k, inp, 2)]) / (steps * beads[k])
+        t1 = statistics.median(times[(k, inp, 1)]) / (nsteps[k[1]] * beads[k])
+        t2 = statistics.median(times[(k, inp, 2)]) / (nsteps[k[1]] * beads[k])
         m1, m2 = mem[(k, inp, 1)], mem[(k, inp, 2)]
-        out[name] = {"beads": beads[k], "us1": t1 * 1e6, "us2": t2 * 1e6, "speedup": t1 / t2,
+        out[name] = {"beads": beads[k], "steps": nsteps[k[1]], "us1": t1 * 1e6, "us2": t2 * 1e6, "speedup": t1 / t2,
                      "ratio": t1 / peer, "rss1": m1["rss_mb"], "rss2": m2["rss_mb"],
                      "lammps1": m1["lammps_mb"], "lammps2": m2["lammps_mb"]}
     return out, peer
 
 
 def print_table(out: dict) -> None:
-    print("| case | beads | us per bead-step, 1 rank | ratio to 1 fiber | 2 ranks | speed-up 2/1 | "
+    print("| case | beads | steps | us per bead-step, 1 rank | ratio to 1 fiber | 2 ranks | speed-up 2/1 | "
           "max RSS per rank (MB), 1 / 2 ranks | LAMMPS MB per rank, 1 / 2 | kB per bead (RSS, 1 rank) |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name, o in out.items():
-        print(f"| {name} | {o['beads']} | {o['us1']:.3f} | {o['ratio']:.2f} | {o['us2']:.3f} | {o['speedup']:.2f} | "
+        print(f"| {name} | {o['beads']} | {o['steps']} | {o['us1']:.3f} | {o['ratio']:.2f} | {o['us2']:.3f} | {o['speedup']:.2f} | "
               f"{o['rss1']:.0f} / {o['rss2']:.0f} | {o['lammps1']:.1f} / {o['lammps2']:.1f} | "
               f"{o['rss1'] * 1024 / o['beads']:.2f} |")
 
@@ -128,13 +140,16 @@ def main() -> None:
     ap.add_argument("--fibers", type=int, nargs="+", default=[10, 100, 1000])
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--min-bead-steps", type=int, default=2_000_000,
+                    help="at least this many bead-steps per case (more steps for the small ones)")
     ap.add_argument("--json", default=None, help="also write the results here")
     args = ap.parse_args()
     if args.quick:
         args.steps, args.rounds = 100, 1
     with tempfile.TemporaryDirectory() as tmpdir:
-        out, peer = measure(args.fibers, args.steps, args.rounds, Path(tmpdir))
-    print(f"{args.steps} steps x {args.rounds} rounds per case, dt 2.5e-8 s; time = median Loop time (wall clock)\n")
+        out, peer = measure(args.fibers, args.steps, args.rounds, Path(tmpdir),
+                            min_bead_steps=args.min_bead_steps)
+    print(f"{args.steps} steps (at least {args.min_bead_steps} bead-steps) x {args.rounds} rounds per case, dt 2.5e-8 s; time = median Loop time (wall clock)\n")
     print_table(out)
     if args.json:
         Path(args.json).write_text(json.dumps(out, indent=1))

@@ -18,7 +18,8 @@ then averaged over the snapshots (the demo's time average).
 - ``scene - outputs``: the scene without its dump and thermo output; outputs = scene - this.
 
 Then the boxes of 10, 100 and 1000 fibers with bead-bead contact of bench_many_fibers.py run on
-1 and 2 ranks (``--fiber-steps`` steps, ``--fiber-rounds`` rounds; LAMMPS's Loop time), with the
+1 and 2 ranks (``--fiber-steps`` steps, at least ``--fiber-min-bead-steps`` bead-steps,
+``--fiber-rounds`` rounds; LAMMPS's Loop time), with the
 1000 fibers without this project's fixes as the peer of the speed-up.
 
     PYTHONPATH=python python benchmarks/bench_scene.py [--quick] [--snapshots 10] [--steps 3000] [--rounds 5]
@@ -119,10 +120,13 @@ def main() -> None:
     ap.add_argument("--fibers", type=int, nargs="+", default=[10, 100, 1000])
     ap.add_argument("--fiber-steps", type=int, default=200)
     ap.add_argument("--fiber-rounds", type=int, default=3)
+    ap.add_argument("--fiber-min-bead-steps", type=int, default=2_000_000,
+                    help="at least this many bead-steps per box (the single fiber runs longer)")
     args = ap.parse_args()
     if args.quick:
         args.snapshots, args.steps, args.rounds = 6, 2000, 3
         args.fibers, args.fiber_steps, args.fiber_rounds = [1000], 50, 1
+        args.fiber_min_bead_steps = 1_000_000
     wall0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmpdir:
         tmp = Path(tmpdir)
@@ -154,7 +158,8 @@ def main() -> None:
                 ratio[v].append(statistics.median(a / b for a, b in zip(times[v], times["bare"])))
             wall_cost.append(statistics.median(a - b for a, b in zip(times["scene"], times["scene - walls"])) * per)
             out_cost.append(statistics.median(a - b for a, b in zip(times["scene"], times["scene - outputs"])) * per)
-        many, _ = bench_many_fibers.measure(args.fibers, args.fiber_steps, args.fiber_rounds, tmp)
+        many, _ = bench_many_fibers.measure(args.fibers, args.fiber_steps, args.fiber_rounds, tmp,
+                                            min_bead_steps=args.fiber_min_bead_steps)
     mean = lambda xs: sum(xs) / len(xs)
     print(f"nozzle scene, condition B: {nbeads} beads, {demo_steps} steps in the demo; {args.snapshots} snapshots "
           f"over it, {args.steps} steps x {args.rounds} rounds per variant and snapshot (CPU time of this process; "
@@ -176,8 +181,8 @@ def main() -> None:
           ", ".join(f"{law} {share[law] * mean(cost['bare']):.0f}" for law in LAWS))
     print(f"paper/stokes: {mean(ratio['drag paper']) / mean(ratio['drag stokes']):.2f} (bare + drag), "
           f"{share['paper'] / share['stokes']:.2f} (the drag fix alone)")
-    print(f"\nboxes of fibers with bead-bead contact (bench_many_fibers.py), {args.fiber_steps} steps x "
-          f"{args.fiber_rounds} rounds, LAMMPS's Loop time:\n")
+    print(f"\nboxes of fibers with bead-bead contact (bench_many_fibers.py), {args.fiber_steps} steps (at least "
+          f"{args.fiber_min_bead_steps} bead-steps) x {args.fiber_rounds} rounds, LAMMPS's Loop time:\n")
     bench_many_fibers.print_table(many)
     big = f"{max(args.fibers)} fibers"
     print(f"scene/bare ratio: {mean(ratio['scene']):.2f}; walls us/bead-step: {walls / 1000:.2f}; "

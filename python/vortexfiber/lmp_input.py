@@ -289,11 +289,14 @@ def input_text(sc, lay: dict, fibers, mat_list, mat_names, dt: float, nsteps: in
         for k, m in enumerate(mat_list, 1):
             L.append(f"pair_coeff {k} {k} hertz/material {m.youngs:g} {sc.contact_restitution:g} {m.poisson:g} "
                      f"tangential mindlin NULL 1.0 {sc.contact_friction:g} damping tsuji")
-        # neighbour and atom-sorting bins of two rod lengths: bins of the pair cutoff (a bead
-        # diameter) would fill a box of centimetres with about 1e9 of them
+        # neighbour bins of two rod lengths: bins of the pair cutoff (a bead diameter) would fill
+        # a box of centimetres with about 1e9 of them. No spatial sorting of the atoms: the data
+        # file stores them fiber by fiber, so a rod's beads are neighbours in memory, which fix
+        # beadrod's loops over rods need; sorting into bins scatters them (1000 fibers: about
+        # 20 % slower per step, docs/performance.md)
         L += [f"neighbor {0.5 * max(m.diameter for m in mat_list):.6g} bin",
               f"neigh_modify every 1 delay 0 check yes binsize {2 * cutoff / 3:.6g}",
-              f"atom_modify sort 1000 {2 * cutoff / 3:.6g}"]
+              "atom_modify sort 0 0.0"]
     else:
         L.append(f"neighbor {cutoff / 2:.6g} nsq")
     L += ["", "# fibers: molecule ID = fiber number, atom type = material"]
