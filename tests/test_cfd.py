@@ -47,6 +47,23 @@ def test_case_dictionaries_follow_the_nozzle(tmp_path):
         vf_case.CaseSettings(mesh="huge")
 
 
+def test_jet_exit_level_refines_each_jet_exit(tmp_path):
+    nz = geometry.condition("B")
+    plain = vf_case.write_case(nz, tmp_path / "plain", vf_case.CaseSettings(mesh="coarse"), "B")
+    assert "jetexit" not in (plain / "system" / "snappyHexMeshDict").read_text()
+    c = vf_case.write_case(nz, tmp_path / "exit", vf_case.CaseSettings(mesh="coarse", jet_exit_level=4), "B")
+    text = (c / "system" / "snappyHexMeshDict").read_text()
+    for k, (entry, d) in enumerate(nz.jets()):
+        assert f"jetexit{k} {{ mode inside; levels ((1e15 4)); }}" in text
+        # the cylinder spans the orifice's exit: 0.6 mm either side of it along the jet
+        exit_ = entry + nz.jet_length * d
+        reg = vf_case.refinement_regions(nz, 4)[f"jetexit{k}"]
+        assert np.allclose((reg[0] + reg[1]) / 2, exit_ * 1e-3) and np.isclose(np.linalg.norm(reg[1] - reg[0]), 1.2e-3)
+    assert vf_case.refinement_regions(nz, 4)["jetexit0"][3] == 4
+    with pytest.raises(ValueError, match="jet_exit_level must be 3"):
+        vf_case.CaseSettings(mesh="coarse", jet_exit_level=6)
+
+
 def test_missing_openfoam_says_how_to_install(monkeypatch, capsys):
     monkeypatch.setenv("PATH", "/nonexistent")
     with pytest.raises(cfd.OpenFOAMMissing, match=r"apt-get update && apt-get install -y openfoam"):

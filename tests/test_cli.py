@@ -105,6 +105,17 @@ def test_no_cfd_run_nobody_asked_for(tmp_path, capsys, monkeypatch):
     assert "OpenFOAM" in json.loads((tmp_path / "b" / "scene.json").read_text())["field"]["kind"]
 
 
+def test_cfd_jet_exit_level_reaches_the_run(monkeypatch, capsys):
+    from vortexfiber import cfd
+
+    seen = {}
+    monkeypatch.setattr(cfd, "run", lambda *a, **k: seen.update(k))
+    assert cli.main(["cfd", "--mesh", "coarse", "--jet-exit-level", "4", "--out", "x", "--quiet"]) == 0
+    assert seen["jet_exit_level"] == 4
+    line = cli_error(capsys, ["cfd", "--jet-exit-level", "7"])
+    assert "--jet-exit-level" in line and "7" in line
+
+
 def test_force_removes_the_older_run(tmp_path):
     """With --force the old scene's input, dump, log, summaries, plots and walls go; the user's
     other files and the scene's own field file stay."""

@@ -69,6 +69,7 @@ class CaseSettings:
     relax_p: float = 0.3
     relax_u: float = 0.7
     simplec: bool = False                    # SIMPLEC (consistent yes) instead of SIMPLE
+    jet_exit_level: int = 3                  # refinement level of the jets' exits (3: as the jets)
 
     def __post_init__(self) -> None:
         if self.mesh not in MESH_LEVELS:
@@ -84,6 +85,8 @@ class CaseSettings:
                              f"{self.iterations}, {self.average_last}")
         if self.nprocs < 1:
             raise ValueError(f"nprocs must be >= 1, got {self.nprocs}")
+        if self.jet_exit_level not in (3, 4, 5):
+            raise ValueError(f"jet_exit_level must be 3 (the jets' own level), 4 or 5, got {self.jet_exit_level}")
 
 
 # ------------------------------------------------------------------------------ surface
@@ -144,11 +147,13 @@ def block_mesh(nozzle: geometry.Nozzle, h_mm: float) -> str:
               "(3 7 6 2) ); } );\n")
 
 
-def refinement_regions(nozzle: geometry.Nozzle) -> dict[str, tuple[np.ndarray, np.ndarray, float, int]]:
+def refinement_regions(nozzle: geometry.Nozzle, jet_exit_level: int = 3
+                       ) -> dict[str, tuple[np.ndarray, np.ndarray, float, int]]:
     """Cylinders (point1, point2, radius in m, level): chamber with the whole conical cavity down to
     the vortex tube outlet (the wall jet down the cone, mesh study sections y = -1.5 ... -3.5 mm),
     fiber channel and bore at level 2; the spindle tip, the guide needle and each jet orifice at
-    level 3."""
+    level 3; with jet_exit_level > 3, each jet's last 0.6 mm and its first 0.6 mm in the chamber
+    at that level (where the jets' sheet leaves the orifice, docs/cfd.md)."""
     nz = nozzle
     y = lambda v: np.array([0.0, v, 0.0]) * MM  # noqa: E731
     reg = {
@@ -164,6 +169,9 @@ def refinement_regions(nozzle: geometry.Nozzle) -> dict[str, tuple[np.ndarray, n
     for k, (entry, d) in enumerate(nz.jets()):
         reg[f"jet{k}"] = ((entry - 0.1 * d) * MM, (entry + (nz.jet_length + 0.6) * d) * MM,
                           (nz.jet_diameter / 2 + 0.1) * MM, 3)
+        if jet_exit_level > 3:
+            reg[f"jetexit{k}"] = ((entry + (nz.jet_length - 0.6) * d) * MM, (entry + (nz.jet_length + 0.6) * d) * MM,
+                                  (nz.jet_diameter / 2 + 0.05) * MM, jet_exit_level)
     return reg
 
 
@@ -174,8 +182,8 @@ def location_in_mesh(nozzle: geometry.Nozzle) -> np.ndarray:
     return np.array([r * math.cos(a), -0.3 * nozzle.H + 0.0107, r * math.sin(a)]) * MM
 
 
-def snappy(nozzle: geometry.Nozzle) -> str:
-    reg = refinement_regions(nozzle)
+def snappy(nozzle: geometry.Nozzle, jet_exit_level: int = 3) -> str:
+    reg = refinement_regions(nozzle, jet_exit_level)
     geo = "\n".join(f"    {k} {{ type searchableCylinder; point1 {_vec(p1)}; point2 {_vec(p2)}; radius {r:.6g}; }}"
                     for k, (p1, p2, r, _) in reg.items())
     regions = "\n".join(f"        {k} {{ mode inside; levels ((1e15 {lev})); }}" for k, (_, _, _, lev) in reg.items())
@@ -449,7 +457,7 @@ def write_case(nozzle: geometry.Nozzle, folder: str | pathlib.Path, settings: Ca
     sysd = case / "system"
     (sysd / "blockMeshDict").write_text(block_mesh(nozzle, h))
     (sysd / "surfaceFeatureExtractDict").write_text(FEATURES)
-    (sysd / "snappyHexMeshDict").write_text(snappy(nozzle))
+    (sysd / "snappyHexMeshDict").write_text(snappy(nozzle, s.jet_exit_level))
     (sysd / "decomposeParDict").write_text(decompose(s.nprocs))
     (sysd / "topoSetDict").write_text(topo_set(nozzle))
     (sysd / "monitors").write_text(monitors(nozzle, s.iterations - s.average_last))
