@@ -10,9 +10,9 @@ bead-step; the largest case without this project's fixes (LAMMPS's pair, neighbo
 communication and integration alone) is the peer of the 2-rank speed-up.
 
 Each case runs ``--steps`` steps, and at least ``--min-bead-steps`` bead-steps (the single
-fiber's 200 steps alone would be a 13 ms loop), under ``lmp`` (``mpirun -np 2 lmp`` for 2 ranks)
-from the written scene; the cases alternate within a round and the rounds repeat them; a case's time is
-the median over the rounds of LAMMPS's ``Loop time`` (wall clock of the run, without setup).
+fiber's 200 steps alone would be a 13 ms loop), under ``lmp`` (``mpirun -np 2 lmp`` for 2
+ranks) from the written scene; the cases alternate within a round and the rounds repeat them; a
+case's time is the median over the rounds of LAMMPS's ``Loop time`` (wall clock of the run, without setup).
 Memory: the largest resident set of one rank (``ru_maxrss`` of the LAMMPS processes), and
 LAMMPS's own ``Per MPI rank memory allocation``.
 
@@ -118,7 +118,8 @@ def measure(fibers, steps: int, rounds: int, tmp: Path, peer_lammps: bool = True
         t1 = statistics.median(times[(k, inp, 1)]) / (nsteps[k[1]] * beads[k])
         t2 = statistics.median(times[(k, inp, 2)]) / (nsteps[k[1]] * beads[k])
         m1, m2 = mem[(k, inp, 1)], mem[(k, inp, 2)]
-        out[name] = {"beads": beads[k], "steps": nsteps[k[1]], "us1": t1 * 1e6, "us2": t2 * 1e6, "speedup": t1 / t2,
+        out[name] = {"beads": beads[k], "steps": nsteps[k[1]], "us1": t1 * 1e6, "us2": t2 * 1e6,
+                     "speedup": t1 / t2,
                      "ratio": t1 / peer, "rss1": m1["rss_mb"], "rss2": m2["rss_mb"],
                      "lammps1": m1["lammps_mb"], "lammps2": m2["lammps_mb"]}
     return out, peer
@@ -149,7 +150,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmpdir:
         out, peer = measure(args.fibers, args.steps, args.rounds, Path(tmpdir),
                             min_bead_steps=args.min_bead_steps)
-    print(f"{args.steps} steps (at least {args.min_bead_steps} bead-steps) x {args.rounds} rounds per case, dt 2.5e-8 s; time = median Loop time (wall clock)\n")
+    print(f"{args.steps} steps (at least {args.min_bead_steps} bead-steps) x {args.rounds} rounds per case, "
+          f"dt 2.5e-8 s; time = median Loop time (wall clock)\n")
     print_table(out)
     if args.json:
         Path(args.json).write_text(json.dumps(out, indent=1))

@@ -1,7 +1,7 @@
 // Core unit tests of fix trajectory's text (src_fix/core/trajectory_text.*): numbers as printf's
 // %.<D>g (every digit count, negative zero, tiny, huge, integral values, next to rounding
-// midpoints) and %-1.16e, the
-// header and the rows in ID order, the column registry's names and message.
+// midpoints) and %-1.16e, the header and the rows in ID order, the column registry's names and
+// message.
 #include "check.h"
 #include "trajectory_text.h"
 

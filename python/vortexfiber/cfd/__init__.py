@@ -181,8 +181,8 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     ``average_last``: iterations averaged into the exported mean field (default per mesh).
     ``initial_from``: a finished ``cfd`` folder of the same nozzle on another mesh whose solution
     is mapped onto this mesh as the start (the solve then needs fewer iterations).
-    ``jet_exit_level``: 4 or 5 refines the jets' exits beyond the mesh level (CaseSettings). ``progress``:
-    the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
+    ``jet_exit_level``: 4 or 5 refines the jets' exits beyond the mesh level (CaseSettings).
+    ``progress``: the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import export, figures, foam, pipeline
 
     foam.project_dir()       # OpenFOAM present? (raises OpenFOAMMissing with the install line)
@@ -199,8 +199,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
                 and old["settings"].get("jet_exit_level", 3) == jet_exit_level)
         if not same:
             raise CFDError(f"{case} holds a different case (condition, mesh, jet speed, jet exit level or ranks); "
-                           f"choose another --out "
-                           f"or delete it")
+                           f"choose another --out or delete it")
         say(f"cfd: resuming the case in {case}")
     else:
         write_case(nozzle, case, s, condition)
