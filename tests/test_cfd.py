@@ -5,6 +5,7 @@ The end-to-end test runs a coarse case of condition B (94k cells, 300 SIMPLE ite
 so a missing OpenFOAM fails there); elsewhere without OpenFOAM those tests are skipped."""
 from __future__ import annotations
 
+import math
 import os
 import pathlib
 import shutil
@@ -12,7 +13,7 @@ import shutil
 import numpy as np
 import pytest
 
-from vortexfiber import cfd, field, geometry, scene
+from vortexfiber import cfd, field, geometry, scene, stl
 from vortexfiber.cfd import case as vf_case
 from vortexfiber.cfd import export, foam, pipeline
 
@@ -62,6 +63,26 @@ def test_jet_exit_level_refines_each_jet_exit(tmp_path):
     assert vf_case.refinement_regions(nz, 4)["jetexit0"][3] == 4
     with pytest.raises(ValueError, match="jet_exit_level must be 3"):
         vf_case.CaseSettings(mesh="coarse", jet_exit_level=6)
+
+
+def test_wall_band_covers_the_chamber_and_cone_walls(tmp_path):
+    nz = geometry.condition("B")
+    plain = vf_case.write_case(nz, tmp_path / "plain", vf_case.CaseSettings(mesh="coarse"), "B")
+    assert "wallband" not in (plain / "system" / "snappyHexMeshDict").read_text()
+    assert not (plain / "constant" / "triSurface" / "wallband.stl").exists()
+    c = vf_case.write_case(nz, tmp_path / "band", vf_case.CaseSettings(mesh="coarse", wall_band_level=3), "B")
+    assert "wallband { mode distance; levels ((0.00015 3)); }" in (c / "system" / "snappyHexMeshDict").read_text()
+    band = stl.read_stl(c / "constant" / "triSurface" / "wallband.stl") * 1e3     # mm
+    y, r = band[..., 1], np.hypot(band[..., 0], band[..., 2])
+    assert y.max() == pytest.approx(nz.chamber_top, abs=1e-3) and y.min() == pytest.approx(nz.y_cone1, abs=1e-3)
+    assert r.min() > nz.D / 2 - 0.01 and r.max() < nz.r_outlet + 0.01      # no roof, channel, jet or outlet tube
+    # the band's area is the chamber wall's (less the four jet openings) plus the cone's, within 2 %
+    cone = math.pi * (nz.D / 2 + nz.r_outlet) * math.hypot(nz.r_outlet - nz.D / 2, nz.cone_length)
+    wall = math.pi * nz.D * (nz.chamber_top - nz.y_cone0)
+    area = 0.5 * np.linalg.norm(np.cross(band[:, 1] - band[:, 0], band[:, 2] - band[:, 0]), axis=1).sum()
+    assert area < cone + wall and area == pytest.approx(cone + wall, rel=0.02)
+    with pytest.raises(ValueError, match="wall_band_level must be 0"):
+        vf_case.CaseSettings(mesh="coarse", wall_band_level=2)
 
 
 def test_missing_openfoam_says_how_to_install(monkeypatch, capsys):

@@ -105,15 +105,19 @@ def test_no_cfd_run_nobody_asked_for(tmp_path, capsys, monkeypatch):
     assert "OpenFOAM" in json.loads((tmp_path / "b" / "scene.json").read_text())["field"]["kind"]
 
 
-def test_cfd_jet_exit_level_reaches_the_run(monkeypatch, capsys):
+def test_cfd_refinement_levels_reach_the_run(monkeypatch, capsys):
     from vortexfiber import cfd
 
     seen = {}
     monkeypatch.setattr(cfd, "run", lambda *a, **k: seen.update(k))
     assert cli.main(["cfd", "--mesh", "coarse", "--jet-exit-level", "4", "--out", "x", "--quiet"]) == 0
-    assert seen["jet_exit_level"] == 4
+    assert seen["jet_exit_level"] == 4 and seen["wall_band_level"] == 0
+    assert cli.main(["cfd", "--mesh", "coarse", "--wall-band-level", "3", "--out", "x", "--quiet"]) == 0
+    assert seen["jet_exit_level"] == 3 and seen["wall_band_level"] == 3
     line = cli_error(capsys, ["cfd", "--jet-exit-level", "7"])
     assert "--jet-exit-level" in line and "7" in line
+    line = cli_error(capsys, ["cfd", "--wall-band-level", "2"])
+    assert "--wall-band-level" in line and "2" in line
 
 
 def test_force_removes_the_older_run(tmp_path):

@@ -177,6 +177,9 @@ def main(argv: list[str] | None = None) -> int:
     p_cfd.add_argument("--jet-exit-level", type=int, default=3, choices=[3, 4, 5],
                        help="refinement level of the jets' last 0.6 mm and first 0.6 mm in the chamber (default 3, "
                             "the jets' own; 4 halves the cells there, docs/cfd.md)")
+    p_cfd.add_argument("--wall-band-level", type=int, default=0, choices=[0, 3, 4],
+                       help="refinement level of a 0.15 mm band along the twist chamber's and the cone's walls "
+                            "(default 0, no band; docs/cfd.md)")
     p_cfd.add_argument("--initial-from", default=None, metavar="DIR",
                        help="start from the solution of a finished 'cfd' folder of the same nozzle on another mesh "
                             "(mapFields), e.g. the fine mesh from the medium one")
@@ -301,7 +304,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             cfd.run(args.condition, args.mesh, args.np, args.out or f"cfd-{args.condition}",
                     jet_speed=args.jet_speed or cfd.DEFAULT_JET_SPEED, iterations=args.iterations,
                     initial_from=args.initial_from, average_last=args.average_last, progress=_progress(args),
-                    jet_exit_level=args.jet_exit_level)
+                    jet_exit_level=args.jet_exit_level, wall_band_level=args.wall_band_level)
         except cfd.OpenFOAMMissing as e:
             print(f"vortexfiber cfd: {e}", file=sys.stderr)
             return 3

@@ -175,13 +175,14 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         jet_speed: float = DEFAULT_JET_SPEED, iterations: int | None = None, spacing: float = 1e-4,
         nozzle: geometry.Nozzle | None = None, say=print, progress=None, extensions: int = 2,
         require_converged: bool = True, initial_from: str | pathlib.Path | None = None,
-        average_last: int | None = None, jet_exit_level: int = 3) -> dict:
+        average_last: int | None = None, jet_exit_level: int = 3, wall_band_level: int = 0) -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
     Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
     ``average_last``: iterations averaged into the exported mean field (default per mesh).
     ``initial_from``: a finished ``cfd`` folder of the same nozzle on another mesh whose solution
     is mapped onto this mesh as the start (the solve then needs fewer iterations).
     ``jet_exit_level``: 4 or 5 refines the jets' exits beyond the mesh level (CaseSettings).
+    ``wall_band_level``: 3 or 4 refines a band along the chamber and cone walls (0: none).
     ``progress``: the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import export, figures, foam, pipeline
 
@@ -191,14 +192,16 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     case = out / "case"
     meta_p = case / "vortexfiber-case.json"
     s = CaseSettings(mesh=mesh, jet_speed=jet_speed, iterations=iterations, nprocs=nprocs, average_last=average_last,
-                     jet_exit_level=jet_exit_level)
+                     jet_exit_level=jet_exit_level, wall_band_level=wall_band_level)
     if meta_p.exists():
         old = json.loads(meta_p.read_text())
         same = (old["nozzle"] == asdict(nozzle) and old["settings"]["mesh"] == mesh
                 and old["settings"]["jet_speed"] == jet_speed and old["settings"]["nprocs"] == nprocs
-                and old["settings"].get("jet_exit_level", 3) == jet_exit_level)
+                and old["settings"].get("jet_exit_level", 3) == jet_exit_level
+                and old["settings"].get("wall_band_level", 0) == wall_band_level)
         if not same:
-            raise CFDError(f"{case} holds a different case (condition, mesh, jet speed, jet exit level or ranks); "
+            raise CFDError(f"{case} holds a different case (condition, mesh, jet speed, jet exit level, wall band "
+                           f"level or ranks); "
                            f"choose another --out or delete it")
         say(f"cfd: resuming the case in {case}")
     else:
@@ -210,6 +213,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     if not field_p.exists() or not (case / ".done-export").exists():
         g, ex = export.export(case, nozzle, nprocs, spacing, say)
         summ_meta = {"condition": condition, "mesh": mesh, "jet_exit_level": jet_exit_level,
+                     "wall_band_level": wall_band_level,
                      "jet_speed_m_s": jet_speed, "cells": m["cells"],
                      "iterations": sol["iterations"], "kind": "CFD (OpenFOAM simpleFoam, realizableKE)",
                      "tip_speed_m_s": sol["tip_speed_m_s"], "flux_m3_s": sol["flux_m3_s"],
@@ -221,7 +225,8 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     g = load_from(field_p, spacing)
     flux = sol["flux_m3_s"]
     summary = {
-        "condition": condition, "mesh": mesh, "jet_exit_level": jet_exit_level, "nprocs": nprocs,
+        "condition": condition, "mesh": mesh, "jet_exit_level": jet_exit_level, "wall_band_level": wall_band_level,
+        "nprocs": nprocs,
         "jet_speed_m_s": jet_speed, "initial_from": None if initial_from is None else str(initial_from),
         "mesh_info": m, "solve": sol, "export": ex,
         "characteristic_speed_m_s": {"monitor_tip_zone": sol["tip_speed_m_s"], "monitor_plane": sol["plane_speed_m_s"],
@@ -270,6 +275,7 @@ def summary_text(s: dict) -> str:
     lines = [
         f"vortexfiber cfd: condition {s['condition']}, {s['mesh']} mesh ({s['mesh_info']['cells']} cells"
         + (f", jet exits at level {s['jet_exit_level']}" if s.get("jet_exit_level", 3) > 3 else "")
+        + (f", wall band at level {s['wall_band_level']}" if s.get("wall_band_level", 0) else "")
         + f"), {s['nprocs']} ranks, jets {s['jet_speed_m_s']:.0f} m/s",
         f"converged by the monitors: {'yes' if sol['converged'] else 'NO'} after {sol['iterations']} iterations "
         f"(mass imbalance {sol['mass_imbalance']:.2%}, tip speed change over the last 100 iterations "

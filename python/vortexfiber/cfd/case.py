@@ -20,6 +20,7 @@ import numpy as np
 
 from .. import geometry
 from ..field.analytic import AIR_DENSITY, AIR_VISCOSITY
+from ..stl import write_stl
 
 MM = 1e-3
 PARTS = ("housing", "spindle", "inlet", "jet_inlet", "vortex_outlet", "yarn_outlet")
@@ -70,6 +71,7 @@ class CaseSettings:
     relax_u: float = 0.7
     simplec: bool = False                    # SIMPLEC (consistent yes) instead of SIMPLE
     jet_exit_level: int = 3                  # refinement level of the jets' exits (3: as the jets)
+    wall_band_level: int = 0                 # level of a band along the chamber and cone walls (0: none)
 
     def __post_init__(self) -> None:
         if self.mesh not in MESH_LEVELS:
@@ -87,6 +89,8 @@ class CaseSettings:
             raise ValueError(f"nprocs must be >= 1, got {self.nprocs}")
         if self.jet_exit_level not in (3, 4, 5):
             raise ValueError(f"jet_exit_level must be 3 (the jets' own level), 4 or 5, got {self.jet_exit_level}")
+        if self.wall_band_level not in (0, 3, 4):
+            raise ValueError(f"wall_band_level must be 0 (no band), 3 or 4, got {self.wall_band_level}")
 
 
 # ------------------------------------------------------------------------------ surface
@@ -175,6 +179,24 @@ def refinement_regions(nozzle: geometry.Nozzle, jet_exit_level: int = 3
     return reg
 
 
+WALL_BAND_MM = 0.15   # thickness of the wall band (4 cells at level 3 on the fine mesh)
+
+
+def wall_band(nozzle: geometry.Nozzle, housing: np.ndarray) -> np.ndarray:
+    """The housing triangles (mm) of the twist chamber's wall, from its roof down to the cone,
+    and of the cone's wall: where the jets' sheet and the wall jet down the cone run (docs/cfd.md).
+    A triangle belongs if all its corners lie on that part of the axisymmetric outline."""
+    nz = nozzle
+    t = np.asarray(housing, float)
+    y = t[..., 1]
+    r = np.hypot(t[..., 0], t[..., 2])
+    tol = 0.01   # mm; a corner on a jet's rim lies on a facet of the 72-gon, up to 0.003 mm inside it
+    slope = (nz.r_outlet - nz.D / 2) / (nz.y_cone0 - nz.y_cone1)
+    r_wall = np.where(y >= nz.y_cone0, nz.D / 2, nz.D / 2 + (nz.y_cone0 - y) * slope)
+    on = (np.abs(r - r_wall) < tol) & (y <= nz.chamber_top + tol) & (y >= nz.y_cone1 - tol)
+    return t[on.all(axis=1)]
+
+
 def location_in_mesh(nozzle: geometry.Nozzle) -> np.ndarray:
     """A point inside the twist chamber, clear of the jets, the needle and the spindle (m)."""
     a = math.radians(29.1)
@@ -182,11 +204,14 @@ def location_in_mesh(nozzle: geometry.Nozzle) -> np.ndarray:
     return np.array([r * math.cos(a), -0.3 * nozzle.H + 0.0107, r * math.sin(a)]) * MM
 
 
-def snappy(nozzle: geometry.Nozzle, jet_exit_level: int = 3) -> str:
+def snappy(nozzle: geometry.Nozzle, jet_exit_level: int = 3, wall_band_level: int = 0) -> str:
     reg = refinement_regions(nozzle, jet_exit_level)
     geo = "\n".join(f"    {k} {{ type searchableCylinder; point1 {_vec(p1)}; point2 {_vec(p2)}; radius {r:.6g}; }}"
                     for k, (p1, p2, r, _) in reg.items())
     regions = "\n".join(f"        {k} {{ mode inside; levels ((1e15 {lev})); }}" for k, (_, _, _, lev) in reg.items())
+    if wall_band_level:
+        geo += "\n    wallband.stl { type triSurfaceMesh; name wallband; }"
+        regions += (f"\n        wallband {{ mode distance; levels (({WALL_BAND_MM * MM:.6g} {wall_band_level})); }}")
     parts = "\n".join(f"            {p} {{ name {p}; }}" for p in PARTS)
     return header("dictionary", "snappyHexMeshDict") + f"""castellatedMesh true;
 snap true;
@@ -452,12 +477,18 @@ def write_case(nozzle: geometry.Nozzle, folder: str | pathlib.Path, settings: Ca
     case = pathlib.Path(folder)
     for sub in ("system", "constant/triSurface", "0.orig"):
         (case / sub).mkdir(parents=True, exist_ok=True)
-    counts = write_surface(nozzle.surfaces(), case / "constant" / "triSurface" / "fluid.stl")
+    parts = nozzle.surfaces()
+    counts = write_surface(parts, case / "constant" / "triSurface" / "fluid.stl")
+    if s.wall_band_level:
+        band = wall_band(nozzle, parts["housing"])
+        if len(band) == 0:
+            raise CFDError("wall band: no housing triangles on the twist chamber's or the cone's wall")
+        write_stl(case / "constant" / "triSurface" / "wallband.stl", band * MM, binary=False, name="wallband")
     h = MESH_LEVELS[s.mesh]
     sysd = case / "system"
     (sysd / "blockMeshDict").write_text(block_mesh(nozzle, h))
     (sysd / "surfaceFeatureExtractDict").write_text(FEATURES)
-    (sysd / "snappyHexMeshDict").write_text(snappy(nozzle, s.jet_exit_level))
+    (sysd / "snappyHexMeshDict").write_text(snappy(nozzle, s.jet_exit_level, s.wall_band_level))
     (sysd / "decomposeParDict").write_text(decompose(s.nprocs))
     (sysd / "topoSetDict").write_text(topo_set(nozzle))
     (sysd / "monitors").write_text(monitors(nozzle, s.iterations - s.average_last))
