@@ -73,37 +73,94 @@ std::vector<double> tridiag_eigenvector(const std::vector<double> &alpha,
   return y;
 }
 
+namespace {
+constexpr int BLOCK = 2048;    // entries of w kept in cache while the basis streams past
+
+// h[i] = basis_i . w for i < m (local parts), one pass over the basis
+void project(const std::vector<double> &basis, int n, int m, const double *w, double *h)
+{
+  for (int i = 0; i < m; i++) h[i] = 0.0;
+  for (int k0 = 0; k0 < n; k0 += BLOCK) {
+    const int k1 = std::min(n, k0 + BLOCK);
+    for (int i = 0; i < m; i++) {
+      const double *u = &basis[(size_t) i * n];
+      double s = 0.0;
+      for (int k = k0; k < k1; k++) s += u[k] * w[k];
+      h[i] += s;
+    }
+  }
+}
+
+// w -= sum_i h[i] basis_i, one pass over the basis
+void subtract(const std::vector<double> &basis, int n, int m, const double *h, double *w)
+{
+  for (int k0 = 0; k0 < n; k0 += BLOCK) {
+    const int k1 = std::min(n, k0 + BLOCK);
+    for (int i = 0; i < m; i++) {
+      const double *u = &basis[(size_t) i * n];
+      const double c = h[i];
+      for (int k = k0; k < k1; k++) w[k] -= c * u[k];
+    }
+  }
+}
+
+double local_dot(int n, const double *u, const double *v)
+{
+  double s = 0.0;
+  for (int k = 0; k < n; k++) s += u[k] * v[k];
+  return s;
+}
+}    // namespace
+
 double lanczos_max(int n, const std::function<void(const double *, double *)> &apply,
-                   const std::function<double(const double *, const double *)> &dot,
+                   const std::function<void(double *, int)> &sum,
                    const std::vector<double> &start, int maxiter, std::vector<double> &ritz)
 {
-  std::vector<std::vector<double>> basis;
-  std::vector<double> alpha, beta, w(n), v(start);
-  double norm = std::sqrt(dot(v.data(), v.data()));
+  std::vector<double> basis, alpha, beta, w(n), h;    // basis: vector j at j * n
+  double norm = local_dot(n, start.data(), start.data());
+  sum(&norm, 1);
+  norm = std::sqrt(norm);
   ritz.assign(n, 0.0);
-  if (!(norm > 0.0)) return 0.0;
-  for (double &x : v) x /= norm;
+  if (!(norm > 0.0) || maxiter < 1) return 0.0;
+  basis.reserve((size_t) n * maxiter);
+  for (double x : start) basis.push_back(x / norm);
   for (int j = 0; j < maxiter; j++) {
-    basis.push_back(v);
-    apply(v.data(), w.data());
-    alpha.push_back(dot(v.data(), w.data()));
-    // full re-orthogonalisation (twice: classical Gram-Schmidt is then as good as modified)
-    for (int pass = 0; pass < 2; pass++)
-      for (const auto &u : basis) {
-        const double h = dot(u.data(), w.data());
-        for (int k = 0; k < n; k++) w[k] -= h * u[k];
-      }
-    const double b = std::sqrt(dot(w.data(), w.data()));
-    const double scale = std::fabs(alpha.back()) + (beta.empty() ? 0.0 : beta.back());
+    const double *v = &basis[(size_t) j * n];
+    apply(v, w.data());
+    // the three-term recurrence: w = A v_j - alpha_j v_j - beta_(j-1) v_(j-1)
+    double a = local_dot(n, v, w.data());
+    sum(&a, 1);
+    alpha.push_back(a);
+    const double *vp = j > 0 ? &basis[(size_t) (j - 1) * n] : nullptr;
+    for (int k = 0; k < n; k++) w[k] -= a * v[k] + (vp ? beta[j - 1] * vp[k] : 0.0);
+    // full re-orthogonalisation against the whole basis in one block (one reduction); a second
+    // pass only if the first removed more than half of w's square norm ("twice is enough")
+    const int m = j + 1;
+    h.assign(m + 1, 0.0);
+    double before = 0.0, b = 0.0;
+    for (int pass = 0; pass < 2; pass++) {
+      project(basis, n, m, w.data(), h.data());
+      h[m] = local_dot(n, w.data(), w.data());
+      sum(h.data(), m + 1);
+      if (pass == 0) before = h[m];
+      subtract(basis, n, m, h.data(), w.data());
+      b = local_dot(n, w.data(), w.data());
+      sum(&b, 1);
+      if (b > 0.5 * before) break;
+    }
+    b = std::sqrt(b);
+    const double scale = std::fabs(a) + (beta.empty() ? 0.0 : beta.back());
     if (j + 1 == maxiter || !(b > 1e-10 * scale)) break;    // Krylov space exhausted
     beta.push_back(b);
-    for (int k = 0; k < n; k++) v[k] = w[k] / b;
+    for (int k = 0; k < n; k++) basis.push_back(w[k] / b);
   }
-  beta.resize(alpha.size() > 0 ? alpha.size() - 1 : 0);
+  beta.resize(alpha.size() - 1);
   const double theta = tridiag_max_eigenvalue(alpha, beta);
   const std::vector<double> y = tridiag_eigenvector(alpha, beta, theta);
-  for (size_t j = 0; j < basis.size(); j++)
-    for (int k = 0; k < n; k++) ritz[k] += y[j] * basis[j][k];
+  for (size_t j = 0; j < alpha.size(); j++) {
+    const double *u = &basis[j * n];
+    for (int k = 0; k < n; k++) ritz[k] += y[j] * u[k];
+  }
   return theta;
 }
 
@@ -188,14 +245,8 @@ StiffnessMode highest_mode(const StiffnessProbe &pr)
   for (int a = 0; a < nb; a++)
     for (int k = 0; k < 6; k++) start[6 * a + k] = start_component(pr.tag[a], k);
   auto apply = [&](const double *z, double *out) { apply_stiffness(pr, z, out, p, e0); };
-  auto dot = [&](const double *u, const double *v) {
-    double s = 0.0;
-    for (int k = 0; k < n; k++) s += u[k] * v[k];
-    pr.sum(&s, 1);
-    return s;
-  };
   StiffnessMode m;
-  m.lambda = lanczos_max(n, apply, dot, start, (int) std::min<double>(LANCZOS_STEPS, nall), ritz);
+  m.lambda = lanczos_max(n, apply, pr.sum, start, (int) std::min<double>(LANCZOS_STEPS, nall), ritz);
   apply_stiffness(pr, ritz.data(), y.data(), p, e0);
   double rot = 0.0;
   for (int a = 0; a < nb; a++)

@@ -20,11 +20,11 @@ std::vector<double> tridiag_eigenvector(const std::vector<double> &alpha,
                                         const std::vector<double> &beta, double theta);
 
 // Lanczos with full re-orthogonalisation on vectors of local length n (a distributed vector:
-// `dot` returns the global dot product). `apply(z, y)` sets y = A z. Starts from `start`, runs
-// at most `maxiter` steps; returns the largest Ritz value (a lower bound of the largest
+// `sum(v, m)` sums m values over the ranks in place). `apply(z, y)` sets y = A z. Starts from
+// `start`, runs at most `maxiter` steps; returns the largest Ritz value (a lower bound of the largest
 // eigenvalue, converging to it from below) and its Ritz vector in `ritz` (unit length).
 double lanczos_max(int n, const std::function<void(const double *, double *)> &apply,
-                   const std::function<double(const double *, const double *)> &dot,
+                   const std::function<void(double *, int)> &sum,
                    const std::vector<double> &start, int maxiter, std::vector<double> &ritz);
 
 /* ----------------------------------------------------------------------

@@ -150,10 +150,11 @@ void test_lanczos()
     for (int i = 0; i < n; i++) s += x[i] * y[i];
     return s;
   };
+  auto one_rank = [](double *, int) {};
   std::vector<double> start(n), ritz;
   for (int i = 0; i < n; i++) start[i] = (i % 2 ? 1.0 : -1.0) * uniform(0.5, 1.5);
   const double exact = jacobi_max(A);
-  const double theta = lanczos_max(n, apply, dot, start, n, ritz);
+  const double theta = lanczos_max(n, apply, one_rank, start, n, ritz);
   CHECK_REL(theta, exact, 1e-10);
   CHECK(theta <= exact * (1.0 + 1e-12));
   std::vector<double> Ar(n);
@@ -163,11 +164,24 @@ void test_lanczos()
   CHECK_ABS(res, 0.0, 1e-6 * exact);
   CHECK_REL(dot(ritz.data(), ritz.data()), 1.0, 1e-10);
   // a few steps: a lower bound
-  const double rough = lanczos_max(n, apply, dot, start, 8, ritz);
+  const double rough = lanczos_max(n, apply, one_rank, start, 8, ritz);
   CHECK(rough <= exact * (1.0 + 1e-12) && rough > 0.5 * exact);
   // zero start vector: 0
   std::vector<double> zero(n, 0.0);
-  CHECK(lanczos_max(n, apply, dot, zero, 10, ritz) == 0.0);
+  CHECK(lanczos_max(n, apply, one_rank, zero, 10, ritz) == 0.0);
+
+  // a long vector (several cache blocks and a partial one): diagonal, one separated top value
+  const int nl = 5003, top = 4321;
+  std::vector<double> d(nl);
+  for (double &x : d) x = uniform(1.0, 2.0);
+  d[top] = 4.0;
+  auto diag = [&](const double *z, double *y) {
+    for (int i = 0; i < nl; i++) y[i] = d[i] * z[i];
+  };
+  std::vector<double> s0(nl);
+  for (double &x : s0) x = uniform(-1.0, 1.0);
+  CHECK_REL(lanczos_max(nl, diag, one_rank, s0, 60, ritz), 4.0, 1e-12);
+  CHECK_REL(std::fabs(ritz[top]), 1.0, 1e-10);
 }
 
 // a free chain of n beads along x: springs k between neighbours (all three components, term 0)
