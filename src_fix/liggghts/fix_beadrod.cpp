@@ -21,6 +21,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include "beadrod.h"
@@ -421,6 +422,7 @@ void FixBeadRod::init()
 
 bool FixBeadRod::check_topology()
 {
+  links_key.reset();    // a cut changes the partners
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *tag = atom->tag;
   const int np = comm->nprocs;
@@ -523,15 +525,30 @@ int FixBeadRod::partner(int i, int which)
   return domain->closest_image(i, j);
 }
 
+// the rod partners of the owned beads, looked up when the local indices may have changed
+void FixBeadRod::find_links()
+{
+  const vf::LocalIndexKey key{(long long) neighbor->ncalls, (long long) atom->nbonds,
+                              atom->nlocal, atom->nlocal + atom->nghost};
+  if (!links_key.changed(key)) return;
+  links.assign(2 * (size_t) atom->nlocal, -1);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
+    links[2 * i] = partner(i, PREV);
+    links[2 * i + 1] = partner(i, NEXT);
+  }
+}
+
 // the unit tangent and carried fiber length per owned bead, for fluid-load fixes
 void FixBeadRod::refresh_axes()
 {
   double **x = atom->x;
+  find_links();
   for (int i = 0; i < atom->nlocal; i++) {
     axis[i][0] = axis[i][1] = axis[i][2] = 0.0;
     carried[i] = 0.0;
     if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
-    const int h = partner(i, PREV), j = partner(i, NEXT);
+    const int h = links[2 * i], j = links[2 * i + 1];
     vf::sub3(x[j >= 0 ? j : i], x[h >= 0 ? h : i], axis[i]);
     vf::normalize3(axis[i]);
     carried[i] = 0.5 * (bead[i][LPREV] + bead[i][LNEXT]);
@@ -610,9 +627,10 @@ void FixBeadRod::evaluate(bool guards)
                                fbuf};
   vf::reset_loads(arrays, nall);
   for (int k = 0; k < 4; k++) book.energy[k] = 0.0;
+  find_links();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !on_fiber(i)) continue;
-    const int j = partner(i, NEXT), h = partner(i, PREV);
+    const int j = links[2 * i + 1], h = links[2 * i];
     vf::bead_loads(mat, arrays, i, h, j, book.energy);
     if (guards && j >= 0) check_strain(i, j);
   }

@@ -15,6 +15,7 @@
 #include "beadrod_book.h"
 #include "beadrod_options.h"
 #include "fiber_terms.h"
+#include "local_index.h"
 #include "rest_exchange.h"
 #include "rest_state.h"
 #include "stability.h"
@@ -95,6 +96,11 @@ class FixBeadRod : public Fix {
   std::string likely_cause() const;
   vf::StiffnessMode highest_mode(double sa, double sb, double st);
   int partner(int i, int which);
+  // rod partners (PREV, NEXT local indices) of the owned beads, -1 without a rod: looked up
+  // again after a neighbour build or a cut (links_key, find_links)
+  std::vector<int> links;
+  vf::LocalIndexKey links_key;
+  void find_links();
   bool on_fiber(int i) const { return bead[i][PREV] != 0.0 || bead[i][NEXT] != 0.0; }
 };
 
