@@ -67,10 +67,10 @@ def test_jet_exit_level_refines_each_jet_exit(tmp_path):
 
 def test_wall_band_covers_the_chamber_and_cone_walls(tmp_path):
     nz = geometry.condition("B")
-    plain = vf_case.write_case(nz, tmp_path / "plain", vf_case.CaseSettings(mesh="coarse"), "B")
+    plain = vf_case.write_case(nz, tmp_path / "plain", vf_case.CaseSettings(mesh="coarse", wall_band_level=0), "B")
     assert "wallband" not in (plain / "system" / "snappyHexMeshDict").read_text()
     assert not (plain / "constant" / "triSurface" / "wallband.stl").exists()
-    c = vf_case.write_case(nz, tmp_path / "band", vf_case.CaseSettings(mesh="coarse", wall_band_level=3), "B")
+    c = vf_case.write_case(nz, tmp_path / "band", vf_case.CaseSettings(mesh="coarse"), "B")    # the default
     assert "wallband { mode distance; levels ((0.00015 3)); }" in (c / "system" / "snappyHexMeshDict").read_text()
     band = stl.read_stl(c / "constant" / "triSurface" / "wallband.stl") * 1e3     # mm
     y, r = band[..., 1], np.hypot(band[..., 0], band[..., 2])
@@ -295,8 +295,10 @@ def test_shipped_field_is_cfd_at_the_seed_speed():
 @pytest.fixture(scope="module")
 def coarse(tmp_path_factory):
     out = tmp_path_factory.mktemp("cfd") / "B-coarse"
+    # without the wall band (94k cells instead of 163k), to stay within the test's 5 minutes; the
+    # band's case dictionaries are checked above
     summary = cfd.run("B", "coarse", 2, out, iterations=300, spacing=2e-4, say=lambda *a: None, progress=False,
-                      extensions=0, require_converged=False)
+                      extensions=0, require_converged=False, wall_band_level=0)
     return out, summary
 
 
@@ -326,7 +328,7 @@ def test_coarse_case_end_to_end(coarse):
         assert pathlib.Path(png).stat().st_size > 10000
     # resumable: a second call reuses every stage
     again = cfd.run("B", "coarse", 2, out, iterations=300, spacing=2e-4, say=lambda *a: None, progress=False,
-                    extensions=0, require_converged=False)
+                    extensions=0, require_converged=False, wall_band_level=0)
     assert again["solve"] == sol
 
 

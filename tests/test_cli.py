@@ -111,9 +111,9 @@ def test_cfd_refinement_levels_reach_the_run(monkeypatch, capsys):
     seen = {}
     monkeypatch.setattr(cfd, "run", lambda *a, **k: seen.update(k))
     assert cli.main(["cfd", "--mesh", "coarse", "--jet-exit-level", "4", "--out", "x", "--quiet"]) == 0
-    assert seen["jet_exit_level"] == 4 and seen["wall_band_level"] == 0
-    assert cli.main(["cfd", "--mesh", "coarse", "--wall-band-level", "3", "--out", "x", "--quiet"]) == 0
-    assert seen["jet_exit_level"] == 3 and seen["wall_band_level"] == 3
+    assert seen["jet_exit_level"] == 4 and seen["wall_band_level"] == 3      # the default: the band
+    assert cli.main(["cfd", "--mesh", "coarse", "--wall-band-level", "0", "--out", "x", "--quiet"]) == 0
+    assert seen["jet_exit_level"] == 3 and seen["wall_band_level"] == 0
     line = cli_error(capsys, ["cfd", "--jet-exit-level", "7"])
     assert "--jet-exit-level" in line and "7" in line
     line = cli_error(capsys, ["cfd", "--wall-band-level", "2"])

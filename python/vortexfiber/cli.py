@@ -177,9 +177,9 @@ def main(argv: list[str] | None = None) -> int:
     p_cfd.add_argument("--jet-exit-level", type=int, default=3, choices=[3, 4, 5],
                        help="refinement level of the jets' last 0.6 mm and first 0.6 mm in the chamber (default 3, "
                             "the jets' own; 4 halves the cells there, docs/cfd.md)")
-    p_cfd.add_argument("--wall-band-level", type=int, default=0, choices=[0, 3, 4],
+    p_cfd.add_argument("--wall-band-level", type=int, default=3, choices=[0, 3, 4],
                        help="refinement level of a 0.15 mm band along the twist chamber's and the cone's walls "
-                            "(default 0, no band; docs/cfd.md)")
+                            "(default 3, as the shipped field; 0: no band, the earlier meshes; docs/cfd.md)")
     p_cfd.add_argument("--initial-from", default=None, metavar="DIR",
                        help="start from the solution of a finished 'cfd' folder of the same nozzle on another mesh "
                             "(mapFields), e.g. the fine mesh from the medium one")

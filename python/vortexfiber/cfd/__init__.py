@@ -175,14 +175,15 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         jet_speed: float = DEFAULT_JET_SPEED, iterations: int | None = None, spacing: float = 1e-4,
         nozzle: geometry.Nozzle | None = None, say=print, progress=None, extensions: int = 2,
         require_converged: bool = True, initial_from: str | pathlib.Path | None = None,
-        average_last: int | None = None, jet_exit_level: int = 3, wall_band_level: int = 0) -> dict:
+        average_last: int | None = None, jet_exit_level: int = 3, wall_band_level: int = 3) -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
     Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
     ``average_last``: iterations averaged into the exported mean field (default per mesh).
     ``initial_from``: a finished ``cfd`` folder of the same nozzle on another mesh whose solution
     is mapped onto this mesh as the start (the solve then needs fewer iterations).
     ``jet_exit_level``: 4 or 5 refines the jets' exits beyond the mesh level (CaseSettings).
-    ``wall_band_level``: 3 or 4 refines a band along the chamber and cone walls (0: none).
+    ``wall_band_level``: the level of a band along the chamber and cone walls (default 3, as the
+    shipped field; 4 finer; 0: none, the earlier mesh family).
     ``progress``: the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import export, figures, foam, pipeline
 

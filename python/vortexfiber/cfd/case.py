@@ -71,7 +71,7 @@ class CaseSettings:
     relax_u: float = 0.7
     simplec: bool = False                    # SIMPLEC (consistent yes) instead of SIMPLE
     jet_exit_level: int = 3                  # refinement level of the jets' exits (3: as the jets)
-    wall_band_level: int = 0                 # level of a band along the chamber and cone walls (0: none)
+    wall_band_level: int = 3                 # level of a band along the chamber and cone walls (0: none)
 
     def __post_init__(self) -> None:
         if self.mesh not in MESH_LEVELS:
