@@ -9,6 +9,12 @@ start-up and the set-up. Needs valgrind.
 
     PYTHONPATH=python python benchmarks/bench_instructions.py --engine liggghts \
         --launcher <build before>/vortexfiber-liggghts --launcher <build>/vortexfiber-liggghts [--steps 1000]
+
+With ``--trajectory``: the LIGGGHTS nozzle scene of condition B (60 us, 2013 steps, a frame every
+67 steps) with its trajectory written by fix trajectory and by LIGGGHTS's dump custom (%.9g), the
+whole run's instructions of each (docs/performance_engines.md):
+
+    PYTHONPATH=python python benchmarks/bench_instructions.py --trajectory --launcher <build>/vortexfiber-liggghts
 """
 from __future__ import annotations
 
@@ -40,15 +46,44 @@ def instructions(launcher: str, script: Path, folder: Path) -> int:
     return int(m.group(1))
 
 
+def trajectory(launcher: str) -> None:
+    from vortexfiber import scene
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        files = scene.write(Path(tmp) / "traj", scene.NozzleScene(duration=6e-5, engine="liggghts"))
+        info = files.scene_info()
+        nbeads, steps = info["fiber"]["beads"], info["run"]["nsteps"]
+        text = files.input.read_text()
+        fix = next(ln for ln in text.splitlines() if ln.startswith("fix traj all trajectory"))
+        cols = fix.split("${dumpfile} ")[1].replace(" digits 9", "")
+        floats = " %.9g" * (len(cols.split()) - 3)       # after id mol type
+        dump = (f"dump traj all custom ${{dumpevery}} ${{dumpfile}} {cols}\n"
+                f'dump_modify traj sort id format "%d %d %d{floats}"')
+        for name, inp in (("fix trajectory", text), ("dump custom", text.replace(fix, dump))):
+            files.input.write_text(inp)
+            rows.append((name, instructions(launcher, files.input, files.input.parent)))
+    print(f"LIGGGHTS nozzle scene, {nbeads} beads, {steps} steps, whole run under callgrind")
+    print("| trajectory by | instructions | / dump custom | saved per bead-step |")
+    print("|---|---:|---:|---:|")
+    ref = rows[-1][1]
+    for name, n in rows:
+        print(f"| {name} | {n:,} | {n / ref:.3f} | {(ref - n) / (nbeads * steps):.0f} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engine", choices=["debian", "liggghts"], default="liggghts")
     ap.add_argument("--launcher", action="append", required=True,
                     help="a vortexfiber-lmp or vortexfiber-liggghts build (repeat to compare builds)")
     ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--trajectory", action="store_true",
+                    help="the LIGGGHTS nozzle scene with fix trajectory against dump custom (first --launcher)")
     a = ap.parse_args()
     if not shutil.which("valgrind"):
         ap.error("valgrind is not installed (apt-get install valgrind)")
+    if a.trajectory:
+        return trajectory(a.launcher[0])
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         fib = fiber.straight(10.5e-3, rod_length=bench_beadrod.ROD, start=(-5.25e-3, 0, 0))

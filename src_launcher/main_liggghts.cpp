@@ -7,6 +7,7 @@
 
 #include "fix_beadrod.h"
 #include "fix_cfd_drag.h"
+#include "fix_trajectory.h"
 #include "fix_wall_mesh.h"
 
 #include "input.h"
@@ -52,6 +53,7 @@ void register_fixes(LAMMPS *lmp)
   styles["beadrod"] = &create_fix<FixBeadRod>;
   styles["cfd/drag"] = &create_fix<FixCfdDrag>;
   styles["wall/mesh"] = &create_fix<FixWallMesh>;
+  styles["trajectory"] = &create_fix<FixTrajectory>;
 }
 
 }    // namespace

@@ -101,8 +101,7 @@ print "NOZZLE_SCENE_DONE steps ${nsteps} impacts $(f_wall) free end at $(v_endx:
 
 # the same scene in the dialect of LIGGGHTS 3.8.0 (vortexfiber-liggghts; docs/engines.md): beads of
 # atom_style hybrid molecular sphere (the data file of hybrid bond sphere), zero-stiffness harmonic
-# bonds, no $(...) (equal-style variables), dump and write_dump formats for every column
-_LIGGGHTS_FLOATS = len(DUMP_COLUMNS.split()) - 3     # after id mol type
+# bonds, no $(...) (equal-style variables), write_dump formats for every column
 NOZZLE_BODY_LIGGGHTS = """
 units si
 atom_style hybrid molecular sphere
@@ -132,8 +131,7 @@ fix grav free gravity ${g} vector 0 -1 0
 NOZZLE_DRAG
 fix wall free wall/mesh ${meshdir}/housing.stl ${meshdir}/spindle.stl units mm model ${wallmodel} friction ${friction}
 
-dump traj all custom ${dumpevery} ${dumpfile} DUMP_COLUMNS
-dump_modify traj sort id format "%d %d %dDUMP_FLOATS"
+fix traj all trajectory ${dumpevery} ${dumpfile} DUMP_COLUMNS digits 9
 timestep ${dt}
 thermo_style custom step time THERMO_OUTPUTS v_endx v_endy v_endz v_endv
 thermo_modify format float %.6g norm no
@@ -143,7 +141,7 @@ write_dump all custom ${finaldump} id x y z vx vy vz omegax omegay omegaz modify
 variable impacts equal f_wall
 print "NOZZLE_SCENE_DONE steps ${nsteps} impacts ${impacts} free end at ${endx} ${endy} ${endz} m"
 """.replace("DUMP_COLUMNS", DUMP_COLUMNS).replace("THERMO_OUTPUTS", THERMO_OUTPUTS).replace(
-    "NOZZLE_DRAG", NOZZLE_DRAG).replace("DUMP_FLOATS", " %.9g" * _LIGGGHTS_FLOATS).replace("FINAL_FLOATS", " %.17g" * 9)
+    "NOZZLE_DRAG", NOZZLE_DRAG).replace("FINAL_FLOATS", " %.17g" * 9)
 ENGINES = ("lammps", "liggghts")   # the dialects of the nozzle input
 _LIGGGHTS_DATA = "fiber data file (atom style hybrid bond sphere), bead 1 = head, last bead = free end"
 

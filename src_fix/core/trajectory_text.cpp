@@ -107,4 +107,26 @@ std::vector<int> order_by_id(const std::vector<double> &ids)
   return order;
 }
 
+std::string trajectory_bound_letters(int lo, int hi)
+{
+  static const char letter[] = {'p', 'f', 's', 'm'};
+  auto pick = [](int code) { return code >= 0 && code < 4 ? letter[code] : '?'; };
+  return std::string{pick(lo), pick(hi)};
+}
+
+void trajectory_frame(std::string &out, long long step, const std::vector<double> &id_rows,
+                      const std::string bounds[3], const double lo[3], const double hi[3],
+                      const std::vector<const TrajColumn *> &cols, int digits)
+{
+  const size_t ncol = cols.size(), width = ncol + 1, nrows = id_rows.size() / width;
+  std::vector<double> ids(nrows), rows(nrows * ncol);
+  for (size_t k = 0; k < nrows; k++) {
+    ids[k] = id_rows[width * k];
+    std::copy_n(&id_rows[width * k + 1], ncol, &rows[ncol * k]);
+  }
+  out.clear();
+  trajectory_header(out, step, (long long) nrows, bounds, lo, hi, cols);
+  trajectory_rows(out, rows.data(), order_by_id(ids), cols, digits);
+}
+
 }    // namespace vf

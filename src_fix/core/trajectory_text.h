@@ -27,6 +27,10 @@ struct TrajColumn {
 // the columns, in the order docs/fix_trajectory.md lists them
 const Registry<TrajColumn> &trajectory_columns();
 
+// the two letters of dump custom's BOX BOUNDS line for a dimension's boundary codes (LAMMPS's
+// 0 p, 1 f, 2 s, 3 m)
+std::string trajectory_bound_letters(int lo, int hi);
+
 // one frame's header: step, atom count, the box (orthogonal; bounds: the boundary letters of
 // each dimension, e.g. "ff"), the column names
 void trajectory_header(std::string &out, long long step, long long natoms,
@@ -39,6 +43,12 @@ void trajectory_rows(std::string &out, const double *rows, const std::vector<int
 
 // the row order by atom ID (ids: one per row)
 std::vector<int> order_by_id(const std::vector<double> &ids);
+
+// a whole frame from the gathered rows, each the atom's ID followed by its ncol column values
+// (in any order): the header, then the atoms in ID order
+void trajectory_frame(std::string &out, long long step, const std::vector<double> &id_rows,
+                      const std::string bounds[3], const double lo[3], const double hi[3],
+                      const std::vector<const TrajColumn *> &cols, int digits);
 
 }    // namespace vf
 

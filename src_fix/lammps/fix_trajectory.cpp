@@ -17,6 +17,8 @@
 #include "update.h"
 #include "utils.h"
 
+#include "vf_mpi_trajectory.h"
+
 #include <cerrno>
 #include <cstring>
 #include <mpi.h>
@@ -45,16 +47,8 @@ FixTrajectory::FixTrajectory(LAMMPS *lmp, int narg, char **arg) :
     cols.push_back(c);
   }
   if (cols.empty()) error->all(FLERR, "Fix trajectory needs at least one column");
-  for (const vf::TrajColumn *c : cols) {
-    const vf::TrajField f = c->field;
-    const bool ok = f == vf::TrajField::MOL ? atom->molecule_flag != 0
-        : f == vf::TrajField::DIAMETER || f == vf::TrajField::RADIUS ? atom->radius_flag != 0
-        : f >= vf::TrajField::OMEGAX && f <= vf::TrajField::OMEGAZ ? atom->omega_flag != 0
-        : f >= vf::TrajField::TQX ? atom->torque_flag != 0
-                                  : true;
-    if (!ok)
-      error->all(FLERR, "Fix trajectory column {} needs an atom style that has it", c->name);
-  }
+  if (const vf::TrajColumn *c = vf_mpi::missing_column(atom, cols))
+    error->all(FLERR, "Fix trajectory column {} needs an atom style that has it", c->name);
   if (comm->me == 0) {
     fp = fopen(file.c_str(), "w");
     if (!fp) error->one(FLERR, "Fix trajectory cannot open file {}: {}", file, strerror(errno));
@@ -105,65 +99,13 @@ void FixTrajectory::end_of_step()
   write_frame();
 }
 
-double FixTrajectory::value(int i, vf::TrajField f) const
-{
-  using F = vf::TrajField;
-  switch (f) {
-    case F::ID: return (double) atom->tag[i];
-    case F::MOL: return (double) atom->molecule[i];
-    case F::TYPE: return (double) atom->type[i];
-    case F::MASS: return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
-    case F::DIAMETER: return 2.0 * atom->radius[i];
-    case F::RADIUS: return atom->radius[i];
-    case F::X: case F::Y: case F::Z: return atom->x[i][(int) f - (int) F::X];
-    case F::VX: case F::VY: case F::VZ: return atom->v[i][(int) f - (int) F::VX];
-    case F::FX: case F::FY: case F::FZ: return atom->f[i][(int) f - (int) F::FX];
-    case F::OMEGAX: case F::OMEGAY: case F::OMEGAZ: return atom->omega[i][(int) f - (int) F::OMEGAX];
-    case F::TQX: case F::TQY: case F::TQZ: return atom->torque[i][(int) f - (int) F::TQX];
-  }
-  return 0.0;
-}
-
 void FixTrajectory::write_frame()
 {
   if (update->ntimestep == last_step) return;
   last_step = update->ntimestep;
-  // rows of this rank: the ID (for the order), then the columns
-  const int ncol = (int) cols.size(), width = ncol + 1;
-  mine.clear();
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    mine.push_back((double) atom->tag[i]);
-    for (const vf::TrajColumn *c : cols) mine.push_back(value(i, c->field));
-  }
-  const int nmine = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), displs(comm->nprocs);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0)
-    for (int p = 0; p < comm->nprocs; p++) {
-      displs[p] = total;
-      total += counts[p];
-    }
-  all.resize(comm->me == 0 ? (size_t) total : 0);
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, world);
-  if (comm->me != 0) return;
-
-  const int nrows = total / width;
-  std::vector<double> ids(nrows), rows((size_t) nrows * ncol);
-  for (int k = 0; k < nrows; k++) {
-    ids[k] = all[(size_t) width * k];
-    std::memcpy(&rows[(size_t) ncol * k], &all[(size_t) width * k + 1], sizeof(double) * ncol);
-  }
-  static const char letter[] = {'p', 'f', 's', 'm'};
-  std::string bounds[3];
-  for (int d = 0; d < 3; d++)
-    bounds[d] = std::string(1, letter[domain->boundary[d][0]]) + letter[domain->boundary[d][1]];
-  text.clear();
-  vf::trajectory_header(text, (long long) update->ntimestep, nrows, bounds, domain->boxlo,
-                        domain->boxhi, cols);
-  vf::trajectory_rows(text, rows.data(), vf::order_by_id(ids), cols, digits);
+  if (!vf_mpi::frame_text(world, atom, domain, groupbit, (long long) update->ntimestep, cols,
+                          digits, mine, all, text))
+    return;
   if (fwrite(text.data(), 1, text.size(), fp) != text.size() || fflush(fp) != 0)
     error->one(FLERR, "Fix trajectory cannot write file {}: {}", file, strerror(errno));
 }

@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    vortexfiber: fix trajectory, the text of dump custom (sorted by ID, floats as %.<digits>g)
    written every N steps with faster number formatting. Text in
-   src_fix/core/trajectory_text.*; this class is the LAMMPS glue. Doc page:
+   src_fix/core/trajectory_text.*, rows and gather in src_fix/mpi/vf_mpi_trajectory.h; this
+   class is the LAMMPS glue. Doc page:
    docs/fix_trajectory.md.
 ------------------------------------------------------------------------- */
 
@@ -37,7 +38,6 @@ class FixTrajectory : public Fix {
   std::vector<double> mine, all;    // this rank's rows (ID first, then the columns); rank 0: all
   std::string text;
   void write_frame();
-  double value(int i, vf::TrajField f) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mpi.h>
 #include <string>
 
 namespace vf_liggghts {
@@ -51,10 +52,21 @@ inline const char *lasting(const std::string &msg)
   exit(1);    // not reached: Error::all ends the run
 }
 
+// Error::one of LIGGGHTS 3.8.0 aborts without flushing the screen, so a message to a pipe was
+// lost: the same text, flushed, then the abort
 [[noreturn]] inline void one(LAMMPS_NS::LAMMPS *lmp, const char *file, int line,
                              const std::string &msg)
 {
-  lmp->error->one(file, line, lasting(msg));
+  int me = 0;
+  MPI_Comm_rank(lmp->world, &me);
+  const std::string text = "ERROR on proc " + std::to_string(me) + ": " + msg + " (" + file + ":" +
+      std::to_string(line) + ")\n";
+  for (FILE *f : {lmp->screen, lmp->logfile})
+    if (f) {
+      fputs(text.c_str(), f);
+      fflush(f);
+    }
+  MPI_Abort(lmp->world, 1);
   exit(1);
 }
 

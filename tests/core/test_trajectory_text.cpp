@@ -1,7 +1,7 @@
 // Core unit tests of fix trajectory's text (src_fix/core/trajectory_text.*): numbers as printf's
 // %.<D>g (every digit count, negative zero, tiny, huge, integral values, next to rounding
-// midpoints) and %-1.16e, the header and the rows in ID order, the column registry's names and
-// message.
+// midpoints) and %-1.16e, the header and the rows in ID order, a whole frame from gathered rows,
+// the boundary letters, the column registry's names and message.
 #include "check.h"
 #include "trajectory_text.h"
 
@@ -107,6 +107,13 @@ void test_frame()
   std::string lines;
   trajectory_rows(lines, rows, order, cols, 9);
   CHECK(lines == "3 1 -1e-05 12.5\n7 2 0.25 -0\n");
+  // the whole frame from gathered rows (ID first), as the engines' fixes hand them over
+  const std::vector<double> id_rows = {7, 7, 2, 0.25, -0.0, 3, 3, 1, -1e-5, 12.5};
+  std::string frame;
+  trajectory_frame(frame, 670, id_rows, bounds, lo, hi, cols, 9);
+  CHECK(frame == out + lines);
+  CHECK(trajectory_bound_letters(0, 0) == "pp" && trajectory_bound_letters(1, 3) == "fm" &&
+        trajectory_bound_letters(2, 2) == "ss" && trajectory_bound_letters(4, -1) == "??");
 }
 
 void test_registry()
