@@ -7,6 +7,9 @@
    exported before that existed).
 2. ``--conditions DIR...``: one row per condition (geometry, cost, characteristic speeds, suction,
    counterflow, Mach number).
+   With ``--windows`` (folders continued with ``cfd --more``): the sections per averaging window,
+   their change from window to window, and the gap between the first and the last folder per
+   window and for the mean of the windows, with a 95 % interval from the section monitors.
    With ``--radial`` the sections are split into rings of 0.2 mm about the axis, to show where
    two meshes differ: per ring the mean speed of each folder and its share of the section's gap
    between the first and the last folder (0.1 mm field grid).
@@ -16,6 +19,7 @@
     PYTHONPATH=python python benchmarks/bench_cfd.py --study cfd-B-coarse cfd-B-medium cfd-B-fine
     PYTHONPATH=python python benchmarks/bench_cfd.py --on-mesh --study cfd-B-coarse cfd-B-medium cfd-B-fine
     PYTHONPATH=python python benchmarks/bench_cfd.py --radial --study cfd-B-fine cfd-B-extrafine
+    PYTHONPATH=python python benchmarks/bench_cfd.py --windows --study cfd-B-fine cfd-B-extrafine
     PYTHONPATH=python python benchmarks/bench_cfd.py --drag-cost --steps 3000
     PYTHONPATH=python python benchmarks/bench_cfd.py --conditions cfd/cfd-A cfd/cfd-B ... cfd/cfd-G
 """
@@ -80,6 +84,69 @@ def study(dirs: list[str], on_mesh: bool = False) -> None:
               f"{'-' if mem is None else f'{mem:.0f}'} | {s['characteristic_speed_m_s']['monitor_tip_zone']:.1f} | "
               f"{s['characteristic_speed_m_s']['grid_tip_zone']:.1f} | "
               + " | ".join(f"{sec[y]:.1f}" for y in ref) + f" | {dev:.1%} |")
+
+
+def _windows(d: str) -> list[dict]:
+    """The averaging windows of a folder (``window-<n>/`` of ``cfd --more``, then the current one):
+    iterations averaged, sections on the mesh, monitored sections with their intervals (or None)."""
+    out = []
+    for p in [*sorted(Path(d).glob("window-*/summary.json"), key=lambda q: int(q.parent.name[7:])),
+              Path(d) / "summary.json"]:
+        s = json.loads(p.read_text())
+        sol = s["solve"]
+        out.append({"from": sol["averaged_from"], "to": sol["iterations"],
+                    "mesh": {float(k): v for k, v in s["mesh_section_speeds_m_s"].items()},
+                    "monitored": ({float(k): v for k, v in sol["section_speeds_monitored_m_s"].items()}
+                                  if sol.get("section_speeds_monitored_m_s") else None)})
+    return out
+
+
+def windows(dirs: list[str]) -> None:
+    """Per folder and averaging window the sections on the mesh (|U mean|) and, where monitored,
+    the 95 % interval of a window's section mean (batch means of the monitored |U|); then the gap
+    between the first and the last folder per window and for the average over all windows, with
+    its interval from the monitored half-widths (windows taken as independent)."""
+    ys = list(cfd.SECTIONS_MM)
+    runs = {Path(d).name: _windows(d) for d in dirs}
+    print("| run | window | iterations averaged | " + " | ".join(f"y {y:+.1f}" for y in ys) + " |")
+    print("|---|---:|---|" + "---:|" * len(ys))
+    for name, ws in runs.items():
+        for k, w in enumerate(ws, 1):
+            cells = [f"{w['mesh'][y]:.1f}" + (f" +- {w['monitored'][y]['half_width_95']:.1f}" if w["monitored"] else "")
+                     for y in ys]
+            print(f"| {name} | {k} | {w['from']:.0f}-{w['to']:.0f} | " + " | ".join(cells) + " |")
+        if len(ws) > 1:
+            a, b = ws[-2]["mesh"], ws[-1]["mesh"]
+            print(f"| {name} | change {len(ws) - 1} -> {len(ws)} | | "
+                  + " | ".join(f"{(b[y] - a[y]) / b[y]:+.1%}" for y in ys) + " |")
+    (na, wa), (nb, wb) = list(runs.items())[0], list(runs.items())[-1]
+
+    def mean_hw(ws, y):
+        """The windows' section means weighted by their lengths, and the half-width of that
+        average over all their iterations: a monitored window's scaled by sqrt(its length / all)."""
+        n = np.array([w["to"] - w["from"] for w in ws], float)
+        m = float(np.dot(n, [w["mesh"][y] for w in ws]) / n.sum())
+        mon = [(w["monitored"][y]["half_width_95"], w["to"] - w["from"]) for w in ws if w["monitored"]]
+        hw = np.mean([h * np.sqrt(L / n.sum()) for h, L in mon]) if mon else np.nan
+        return m, hw
+
+    print(f"\ngap {na} - {nb} in % of {nb} (95 % interval from the monitored half-widths)")
+    print("| windows | " + " | ".join(f"y {y:+.1f}" for y in ys) + " |")
+    print("|---|" + "---:|" * len(ys))
+    for k in range(min(len(wa), len(wb))):
+        row = []
+        for y in ys:
+            va, vb = wa[k]["mesh"][y], wb[k]["mesh"][y]
+            hws = [w[k]["monitored"][y]["half_width_95"] for w in (wa, wb) if w[k]["monitored"]]
+            hw = np.sqrt(sum(h * h for h in hws)) if len(hws) == 2 else np.nan
+            row.append(f"{(va - vb) / vb:+.1%}" + ("" if np.isnan(hw) else f" +- {hw / vb:.1%}"))
+        print(f"| window {k + 1} of each | " + " | ".join(row) + " |")
+    row = []
+    for y in ys:
+        (ma, ha), (mb, hb) = mean_hw(wa, y), mean_hw(wb, y)
+        hw = np.hypot(ha, hb)
+        row.append(f"{(ma - mb) / mb:+.1%}" + ("" if np.isnan(hw) else f" +- {hw / mb:.1%}"))
+    print(f"| all {len(wa)} and {len(wb)} windows, by length | " + " | ".join(row) + " |")
 
 
 def radial(dirs: list[str], ring_mm: float = 0.2) -> None:
@@ -181,6 +248,9 @@ def main() -> None:
                     help="with --study: the cross-sections averaged on the CFD meshes, not on the field grid")
     ap.add_argument("--radial", action="store_true",
                     help="with --study: the sections in rings about the axis (where the meshes differ)")
+    ap.add_argument("--windows", action="store_true",
+                    help="with --study: per averaging window (cfd --more) and the gap between the first and "
+                         "the last folder with its interval")
     ap.add_argument("--conditions", nargs="+", default=None, help="finished cfd folders, one row each")
     ap.add_argument("--drag-cost", action="store_true")
     ap.add_argument("--steps", type=int, default=3000)
@@ -188,6 +258,8 @@ def main() -> None:
     args = ap.parse_args()
     if args.study and args.radial:
         radial(args.study)
+    elif args.study and args.windows:
+        windows(args.study)
     elif args.study:
         study(args.study, args.on_mesh)
     if args.conditions:

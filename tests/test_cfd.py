@@ -135,6 +135,105 @@ def test_diverged_or_short_logs_are_errors(tmp_path):
     assert pipeline.check_log(log.parent / _write(log.parent / "ok", body + "\nEnd\n"), 40) == 40
 
 
+def test_section_monitors_cut_the_study_planes(tmp_path):
+    """Each cross-section of the mesh study is monitored every iteration (a cutting plane 0.1 um
+    above it); the field average of window n is its own function object, started afresh."""
+    c = vf_case.write_case(B, tmp_path / "c", vf_case.CaseSettings(mesh="coarse"), "B")
+    text = (c / "system" / "monitors").read_text()
+    for y in cfd.SECTIONS_MM:
+        line = next(ln for ln in text.splitlines() if ln.startswith(vf_case.section_monitor_name(y) + " "))
+        assert f"point (0 {y * 1e-3 + 1e-7:.9g} 0); normal (0 1 0);" in line and "fields (mag(U))" in line
+    assert "fieldAverage1\n" in text and "timeStart 300;" in text and "fieldAverage2" not in text
+    assert "fieldAverage3\n" in vf_case.monitors(B, 900, 3)
+    with pytest.raises(ValueError, match="window must be >= 1, got 0"):
+        vf_case.CaseSettings(window=0)
+
+
+def _monitor_file(case: pathlib.Path, name: str, fname: str, its, vals, start: int = 0) -> None:
+    d = case / "postProcessing" / name / str(start)
+    d.mkdir(parents=True, exist_ok=True)
+    (d / fname).write_text("# Time  value\n" + "".join(f"{i} {float(v)!r}\n" for i, v in zip(its, vals)))
+
+
+def test_section_intervals_are_batch_means(tmp_path):
+    """The 95 % interval of a monitored section mean: Student t over 5 consecutive batch means;
+    a section monitor that started after the window's start gives none."""
+    from scipy import stats
+
+    its = np.arange(1, 401)
+    for name in ("tipZoneSpeed",):
+        _monitor_file(tmp_path, name, "volFieldValue.dat", its, np.full(400, 90.0))
+    for name in ("tipPlaneSpeed", "flux_jet_inlet", *(f"flux_{p}" for p in vf_case.OPEN)):
+        _monitor_file(tmp_path, name, "surfaceFieldValue.dat", its, np.zeros(400))
+    # iterations 101..400 in five batches of 60 with means 100, 101, ..., 104 (+-1 alternating inside)
+    vals = np.where(its > 100, 100.0 + (its - 101) // 60, 50.0) + np.where(its % 2, 1.0, -1.0)
+    _monitor_file(tmp_path, vf_case.section_monitor_name(0.5), "surfaceFieldValue.dat", its, vals)
+    _monitor_file(tmp_path, vf_case.section_monitor_name(-0.5), "surfaceFieldValue.dat", its[200:], vals[200:], 200)
+    mon = pipeline.Monitors.read(tmp_path)
+    assert set(mon.sections) == {0.5, -0.5}
+    assert mon.section_intervals(since=100) is None          # y = -0.5 mm is monitored from 201 only
+    del mon.sections[-0.5]
+    got = mon.section_intervals(since=100)["0.5"]
+    assert (got["iterations"], got["batches"]) == (300, 5) and got["mean"] == pytest.approx(102.0, abs=1e-12)
+    assert got["half_width_95"] == pytest.approx(stats.t.ppf(0.975, 4) * math.sqrt(2.5) / math.sqrt(5), rel=1e-12)
+    assert mon.section_intervals(since=395) is None          # fewer than 2 iterations per batch
+    assert pipeline.Monitors(its, its * 0.0, its * 0.0).section_intervals(100) is None   # an older case
+
+
+def _finished_folder(tmp_path: pathlib.Path, iterations: int = 300) -> pathlib.Path:
+    """A finished 'vortexfiber cfd' folder as the pipeline leaves it, without a solution inside."""
+    import json
+
+    out = tmp_path / "B"
+    c = vf_case.write_case(B, out / "case", vf_case.CaseSettings(mesh="coarse", iterations=iterations), "B")
+    for rank in (0, 1):
+        d = c / f"processor{rank}" / str(iterations)
+        d.mkdir(parents=True)
+        for f in ("U", "UMean", "kMean", "epsilonMean", "p"):
+            (d / f).write_text(f)
+    for f in ("field.npz", "summary.json", "summary.txt", "speed_midplane.png", "speed_jetplane.png"):
+        (out / f).write_text(f)
+    for stage in ("mesh", "solve", "export"):
+        (c / f".done-{stage}").write_text(json.dumps({}))
+    return out
+
+
+def test_new_window_continues_a_finished_case(tmp_path):
+    import json
+
+    out = _finished_folder(tmp_path)
+    assert pipeline.new_window(out, 250, say=lambda *a: None) == 550
+    c = out / "case"
+    assert sorted(p.name for p in (out / "window-1").iterdir()) == sorted(
+        ["field.npz", "summary.json", "summary.txt", "speed_midplane.png", "speed_jetplane.png"])
+    assert not (out / "field.npz").exists() and not (c / ".done-solve").exists() and not (c / ".done-export").exists()
+    s = pipeline.settings_of(c)
+    assert (s.iterations, s.average_last, s.window) == (550, 250, 2)
+    assert json.loads((c / "vortexfiber-case.json").read_text())["nozzle"]["H"] == B.H
+    for rank in (0, 1):   # the solution stays, its averages go: fieldAverage2 starts at 300
+        assert sorted(p.name for p in (c / f"processor{rank}" / "300").iterdir()) == ["U", "p"]
+    mon = (c / "system" / "monitors").read_text()
+    assert "fieldAverage2\n" in mon and "timeStart 300;" in mon
+    assert "endTime 550;" in (c / "system" / "controlDict").read_text()
+    # an unfinished window, a short one, a solution that is not at the case's end: refused
+    with pytest.raises(cfd.CFDError, match="needs a finished case"):
+        pipeline.new_window(out, 250)
+    out2 = _finished_folder(tmp_path / "x")
+    with pytest.raises(cfd.CFDError, match="--more 150: .* at least 200"):
+        pipeline.new_window(out2, 150)
+    shutil.rmtree(out2 / "case" / "processor1" / "300")
+    (out2 / "case" / "processor0" / "300").rename(out2 / "case" / "processor0" / "250")
+    with pytest.raises(cfd.CFDError, match="latest solution is at iteration 250, not at the case's end 300"):
+        pipeline.new_window(out2, 250)
+    assert (out2 / "field.npz").exists() and not (out2 / "window-1").exists()     # nothing moved
+
+
+def test_more_needs_a_case_to_continue(tmp_path, monkeypatch):
+    monkeypatch.setattr(foam, "project_dir", lambda: tmp_path)
+    with pytest.raises(cfd.CFDError, match="--more: .* holds no case to continue"):
+        cfd.run("B", "coarse", 2, tmp_path / "none", more=300, say=lambda *a: None)
+
+
 def _write(p: pathlib.Path, text: str) -> str:
     p.write_text(text)
     return p.name
@@ -388,3 +487,32 @@ def test_initial_from_maps_another_solution(coarse, tmp_path, monkeypatch):
     (c / "vortexfiber-case.json").write_text(json.dumps(meta))
     with pytest.raises(vf_case.CFDError, match="its nozzle differs"):
         pipeline._prepare_fields(c, 1, out)
+
+
+@needs_foam
+def test_more_adds_an_averaging_window(coarse, tmp_path):
+    """--more: 200 more iterations in a new averaging window; the first window's results are kept,
+    the section monitors give the new window's section means an interval."""
+    import json
+
+    out, first = coarse
+    w = tmp_path / "B-coarse"
+    shutil.copytree(out, w, ignore=shutil.ignore_patterns("VTK"))
+    s = cfd.run("B", "coarse", 2, w, iterations=300, spacing=2e-4, say=lambda *a: None, progress=False,
+                extensions=0, require_converged=False, wall_band_level=0, more=200)
+    sol = s["solve"]
+    assert sol["iterations"] == 500 and sol["averaged_from"] == 300 and s["window"] == 2
+    kept = json.loads((w / "window-1" / "summary.json").read_text())
+    assert kept["mesh_section_speeds_m_s"] == json.loads((out / "summary.json").read_text())["mesh_section_speeds_m_s"]
+    assert "U: starting averaging at time 300" in (w / "case" / "log.simpleFoam.300").read_text()
+    iv = sol["section_speeds_monitored_m_s"]
+    assert list(iv) == [str(y) for y in cfd.SECTIONS_MM]
+    for y in cfd.SECTIONS_MM:
+        v = iv[str(y)]
+        assert v["iterations"] == 200 and 0 < v["half_width_95"] < 0.1 * v["mean"], (y, v)
+        # the time mean of |U| bounds |time mean of U| from above, cell by cell (1 %: the monitor's
+        # plane sits on one side of a layer of cell faces, the mesh section averages both)
+        mesh = s["mesh_section_speeds_m_s"][y]
+        assert v["mean"] > 0.99 * mesh, (y, v, mesh)
+        assert abs(mesh - kept["mesh_section_speeds_m_s"][str(y)]) < 0.1 * mesh     # the next window, not another flow
+    assert "window 2" in (w / "summary.txt").read_text()

@@ -118,6 +118,10 @@ def test_cfd_refinement_levels_reach_the_run(monkeypatch, capsys):
     assert "--jet-exit-level" in line and "7" in line
     line = cli_error(capsys, ["cfd", "--wall-band-level", "2"])
     assert "--wall-band-level" in line and "2" in line
+    assert cli.main(["cfd", "--mesh", "coarse", "--out", "x", "--quiet"]) == 0 and seen["more"] is None
+    assert cli.main(["cfd", "--mesh", "fine", "--more", "300", "--out", "x", "--quiet"]) == 0 and seen["more"] == 300
+    line = cli_error(capsys, ["cfd", "--more", "0"])
+    assert "--more" in line and "0" in line
 
 
 def test_force_removes_the_older_run(tmp_path):

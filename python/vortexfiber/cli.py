@@ -183,6 +183,10 @@ def main(argv: list[str] | None = None) -> int:
     p_cfd.add_argument("--initial-from", default=None, metavar="DIR",
                        help="start from the solution of a finished 'cfd' folder of the same nozzle on another mesh "
                             "(mapFields), e.g. the fine mesh from the medium one")
+    p_cfd.add_argument("--more", type=_whole_number_at_least_1, default=None, metavar="N",
+                       help="continue the finished case in --out by N iterations (at least 200) in a new averaging "
+                            "window; the previous window's field, summary and figures move to OUT/window-<n>; "
+                            "each call adds a window (an interrupted one is resumed)")
     for p in (p_demo, p_gen, p_sweep, p_cfd):
         p.add_argument("--quiet", action="store_true",
                        help="no progress display (it is shown only on a terminal anyway; docs/progress.md)")
@@ -304,7 +308,7 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             cfd.run(args.condition, args.mesh, args.np, args.out or f"cfd-{args.condition}",
                     jet_speed=args.jet_speed or cfd.DEFAULT_JET_SPEED, iterations=args.iterations,
                     initial_from=args.initial_from, average_last=args.average_last, progress=_progress(args),
-                    jet_exit_level=args.jet_exit_level, wall_band_level=args.wall_band_level)
+                    jet_exit_level=args.jet_exit_level, wall_band_level=args.wall_band_level, more=args.more)
         except cfd.OpenFOAMMissing as e:
             print(f"vortexfiber cfd: {e}", file=sys.stderr)
             return 3

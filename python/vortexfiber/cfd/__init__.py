@@ -16,11 +16,10 @@ from dataclasses import asdict
 import numpy as np
 
 from .. import geometry
-from .case import (DEFAULT_JET_SPEED, MESH_LEVELS, CaseSettings, CFDError, write_case)
+from .case import (DEFAULT_JET_SPEED, MESH_LEVELS, SECTIONS_MM, CaseSettings, CFDError, write_case)
 from .foam import INSTALL_HINT, OpenFOAMMissing
 
 DATA = pathlib.Path(__file__).resolve().parent / "data"
-SECTIONS_MM = (0.5, -0.5, -1.5, -2.5, -3.5)   # cross-sections of the mesh study (seed Fig. 10)
 
 __all__ = ["DEFAULT_JET_SPEED", "run", "shipped_field", "shipped_path", "CFDError", "OpenFOAMMissing", "INSTALL_HINT", "CaseSettings",
            "write_case", "section_speeds", "mesh_section_speeds", "characteristic_speed"]
@@ -175,7 +174,8 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         jet_speed: float = DEFAULT_JET_SPEED, iterations: int | None = None, spacing: float = 1e-4,
         nozzle: geometry.Nozzle | None = None, say=print, progress=None, extensions: int = 2,
         require_converged: bool = True, initial_from: str | pathlib.Path | None = None,
-        average_last: int | None = None, jet_exit_level: int = 3, wall_band_level: int = 3) -> dict:
+        average_last: int | None = None, jet_exit_level: int = 3, wall_band_level: int = 3,
+        more: int | None = None) -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
     Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
     ``average_last``: iterations averaged into the exported mean field (default per mesh).
@@ -184,6 +184,9 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     ``jet_exit_level``: 4 or 5 refines the jets' exits beyond the mesh level (CaseSettings).
     ``wall_band_level``: the level of a band along the chamber and cone walls (default 3, as the
     shipped field; 4 finer; 0: none, the earlier mesh family).
+    ``more``: continue the finished case in ``out`` by that many iterations in a new averaging
+    window (:func:`pipeline.new_window`; the previous window's results move to ``out/window-<n>``);
+    a window left unfinished by an interruption is resumed instead.
     ``progress``: the solver's progress line (:mod:`vortexfiber.progress`; default: on a terminal)."""
     from . import export, figures, foam, pipeline
 
@@ -204,7 +207,12 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
             raise CFDError(f"{case} holds a different case (condition, mesh, jet speed, jet exit level, wall band "
                            f"level or ranks); "
                            f"choose another --out or delete it")
-        say(f"cfd: resuming the case in {case}")
+        if more is not None and (case / ".done-export").exists() and (out / "summary.json").exists():
+            pipeline.new_window(out, more, say)
+        else:
+            say(f"cfd: resuming the case in {case}")
+    elif more is not None:
+        raise CFDError(f"--more: {case} holds no case to continue; run it first without --more")
     else:
         write_case(nozzle, case, s, condition)
     t0 = time.perf_counter()
@@ -227,7 +235,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     flux = sol["flux_m3_s"]
     summary = {
         "condition": condition, "mesh": mesh, "jet_exit_level": jet_exit_level, "wall_band_level": wall_band_level,
-        "nprocs": nprocs,
+        "nprocs": nprocs, "window": pipeline.settings_of(case).window,
         "jet_speed_m_s": jet_speed, "initial_from": None if initial_from is None else str(initial_from),
         "mesh_info": m, "solve": sol, "export": ex,
         "characteristic_speed_m_s": {"monitor_tip_zone": sol["tip_speed_m_s"], "monitor_plane": sol["plane_speed_m_s"],
@@ -270,6 +278,15 @@ def _where(w: dict) -> str:
     return ", y {:.2f} to {:.2f} mm, r {:.2f} to {:.2f} mm".format(*w["y_mm"], *w["r_mm"])
 
 
+def _monitored_sections(sol: dict) -> str:
+    iv = sol.get("section_speeds_monitored_m_s")
+    if not iv:
+        return "monitored cross-sections: none over the whole averaged window (a case made before they existed)"
+    first = next(iter(iv.values()))
+    return (f"monitored cross-section means of |U| over the {first['iterations']} averaged iterations (95 % interval "
+            f"from {first.get('batches', 5)} batch means): " + ", ".join(f"{float(k):+.1f}: {v['mean']:.1f} +- {v['half_width_95']:.1f}" for k, v in iv.items()))
+
+
 def summary_text(s: dict) -> str:
     sol, f, ma = s["solve"], s["flow"], s["mach"]
     cs = s["characteristic_speed_m_s"]
@@ -278,9 +295,10 @@ def summary_text(s: dict) -> str:
         + (f", jet exits at level {s['jet_exit_level']}" if s.get("jet_exit_level", 3) > 3 else "")
         + (f", wall band at level {s['wall_band_level']}" if s.get("wall_band_level", 0) else "")
         + f"), {s['nprocs']} ranks, jets {s['jet_speed_m_s']:.0f} m/s",
-        f"converged by the monitors: {'yes' if sol['converged'] else 'NO'} after {sol['iterations']} iterations "
-        f"(mass imbalance {sol['mass_imbalance']:.2%}, tip speed change over the last 100 iterations "
-        f"{sol['speed_change_last_100']:.2%})",
+        f"converged by the monitors: {'yes' if sol['converged'] else 'NO'} after {sol['iterations']} iterations, "
+        f"averaged from {sol['averaged_from']:.0f}" + (f" (window {s['window']})" if s.get("window", 1) > 1 else "")
+        + f"; mass imbalance {sol['mass_imbalance']:.2%}, tip speed change over the last 100 iterations "
+        f"{sol['speed_change_last_100']:.2%}",
         f"characteristic speed within 1 mm above the spindle inlet: {cs['monitor_tip_zone']:.1f} m/s (monitor, last 100 "
         f"iterations; std {sol['tip_speed_std_m_s']:.1f}), {cs['grid_tip_zone']:.1f} m/s on the averaged field grid",
         "flows (m^3/s, + out): " + ", ".join(f"{k} {v:+.3e}" for k, v in sol["flux_m3_s"].items()),
@@ -293,6 +311,7 @@ def summary_text(s: dict) -> str:
         "the same on the CFD mesh (area-weighted cell values): " + (", ".join(
             f"{float(k):+.1f}: {v:.1f}" for k, v in s["mesh_section_speeds_m_s"].items())
             if s.get("mesh_section_speeds_m_s") else "not computed (an older export)"),
+        _monitored_sections(sol),
         f"Mach number (incompressible field, air 293 K): max {ma['max']:.2f}; Ma > 0.3 in "
         f"{ma['fluid_volume_fraction_above_0.3']:.1%} of the fluid ({ma['volume_above_0.3_mm3']:.1f} mm^3)"
         + _where(ma['where_above_0.3']),

@@ -25,6 +25,7 @@ from ..stl import write_stl
 MM = 1e-3
 PARTS = ("housing", "spindle", "inlet", "jet_inlet", "vortex_outlet", "yarn_outlet")
 OPEN = ("inlet", "vortex_outlet", "yarn_outlet")
+SECTIONS_MM = (0.5, -0.5, -1.5, -2.5, -3.5)   # cross-sections of the mesh study (seed Fig. 10)
 WALLS = ("housing", "spindle")
 
 # background cell size (mm) per mesh level; the refinement levels on top are the same for all
@@ -72,6 +73,7 @@ class CaseSettings:
     simplec: bool = False                    # SIMPLEC (consistent yes) instead of SIMPLE
     jet_exit_level: int = 3                  # refinement level of the jets' exits (3: as the jets)
     wall_band_level: int = 3                 # level of a band along the chamber and cone walls (0: none)
+    window: int = 1                          # averaging window: the n-th of a case continued (pipeline.new_window)
 
     def __post_init__(self) -> None:
         if self.mesh not in MESH_LEVELS:
@@ -91,6 +93,8 @@ class CaseSettings:
             raise ValueError(f"jet_exit_level must be 3 (the jets' own level), 4 or 5, got {self.jet_exit_level}")
         if self.wall_band_level not in (0, 3, 4):
             raise ValueError(f"wall_band_level must be 0 (no band), 3 or 4, got {self.wall_band_level}")
+        if self.window < 1:
+            raise ValueError(f"window must be >= 1, got {self.window}")
 
 
 # ------------------------------------------------------------------------------ surface
@@ -327,9 +331,23 @@ def axis_probes(nozzle: geometry.Nozzle) -> list[float]:
     return [v * MM for v in ys]
 
 
-def monitors(nozzle: geometry.Nozzle, average_from: int, restart_average: bool = False) -> str:
+def section_monitor_name(y_mm: float) -> str:
+    return f"section_y{y_mm:+.1f}"
+
+
+def monitors(nozzle: geometry.Nozzle, average_from: int, window: int = 1) -> str:
+    """The function objects: characteristic speed, patch fluxes, jet pressure, axis probes, the
+    area average of |U| on each cross-section of the mesh study (a cutting plane 0.1 um above y,
+    each cut cell's own value) and the field average from ``average_from`` (``fieldAverage<window>``:
+    a new window starts without the state of the one before)."""
     probes = " ".join(f"(0 {y:.9g} 0)" for y in axis_probes(nozzle))
     fluxes = "\n".join(f"flux_{p} {{ $flux_jet_inlet; name {p}; }}" for p in OPEN)
+    sections = "\n".join(
+        f"{section_monitor_name(y)} {{ type surfaceFieldValue; libs (\"libfieldFunctionObjects.so\"); "
+        f"regionType sampledSurface; name {section_monitor_name(y)}; sampledSurfaceDict {{ type cuttingPlane; "
+        f"planeType pointAndNormal; pointAndNormalDict {{ point (0 {y * MM + 1e-7:.9g} 0); normal (0 1 0); }} "
+        f"interpolate false; }} operation areaAverage; fields (mag(U)); writeFields false; writeControl timeStep; "
+        f"writeInterval 1; log true; }}" for y in SECTIONS_MM)
     return f"""// function objects (included from controlDict)
 magU {{ type mag; libs ("libfieldFunctionObjects.so"); field U; executeControl timeStep; writeControl writeTime; }}
 tipZoneSpeed
@@ -354,9 +372,10 @@ axisProbes
     fields (U p);
     probeLocations ( {probes} );
 }}
-fieldAverage1
+{sections}
+fieldAverage{window}
 {{
-    type fieldAverage; libs ("libfieldFunctionObjects.so"); timeStart {average_from}; restartOnRestart {"true" if restart_average else "false"};
+    type fieldAverage; libs ("libfieldFunctionObjects.so"); timeStart {average_from}; restartOnRestart false;
     writeControl writeTime;
     fields ( U {{ mean on; prime2Mean off; base time; }} k {{ mean on; prime2Mean off; base time; }}
              epsilon {{ mean on; prime2Mean off; base time; }} );
@@ -491,7 +510,7 @@ def write_case(nozzle: geometry.Nozzle, folder: str | pathlib.Path, settings: Ca
     (sysd / "snappyHexMeshDict").write_text(snappy(nozzle, s.jet_exit_level, s.wall_band_level))
     (sysd / "decomposeParDict").write_text(decompose(s.nprocs))
     (sysd / "topoSetDict").write_text(topo_set(nozzle))
-    (sysd / "monitors").write_text(monitors(nozzle, s.iterations - s.average_last))
+    (sysd / "monitors").write_text(monitors(nozzle, s.iterations - s.average_last, s.window))
     (sysd / "controlDict").write_text(control(s))
     (sysd / "fvSchemes").write_text(SCHEMES)
     (sysd / "fvSolution").write_text(solution(s))

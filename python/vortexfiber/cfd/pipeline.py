@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import foam
+from .. import geometry
 from .. import progress as vf_progress
 from . import case as vf_case
 from .case import OPEN, CFDError, CaseSettings
@@ -131,6 +132,7 @@ class Monitors:
     tip_speed: np.ndarray       # volume average of |U| over the 1 mm above the spindle inlet face
     plane_speed: np.ndarray     # area average of |U| on the plane 0.5 mm above it
     flux: dict[str, np.ndarray] = field(default_factory=dict)   # m^3/s out of the domain (phi sums)
+    sections: dict[float, np.ndarray] = field(default_factory=dict)  # y (mm): area average of |U| (cases since 0.9)
 
     @classmethod
     def read(cls, case: pathlib.Path) -> "Monitors":
@@ -149,7 +151,30 @@ class Monitors:
             d = {r[0]: r[1] for r in a}
             return np.array([d.get(t, math.nan) for t in its])
 
-        return cls(its, col(tz), col(tp), {p: col(a) for p, a in fl.items()})
+        secs = {y: _dat(case, vf_case.section_monitor_name(y), "surfaceFieldValue.dat") for y in vf_case.SECTIONS_MM}
+        return cls(its, col(tz), col(tp), {p: col(a) for p, a in fl.items()},
+                   {y: col(a) for y, a in secs.items() if len(a)})
+
+    def section_intervals(self, since: float, batches: int = 5) -> dict[str, dict] | None:
+        """Per cross-section (key: y in mm as text, as it reads back from JSON): the mean of the monitored area average of |U| over the iterations
+        after ``since`` and the half-width of its 95 % interval from ``batches`` consecutive batch
+        means (Student t), the spread an averaging window of that length leaves on a section mean.
+        None for cases without section monitors or with fewer than 2 iterations per batch."""
+        from scipy import stats
+
+        w = self.iteration > since
+        if not self.sections or w.sum() < 2 * batches:
+            return None
+        out = {}
+        for y, a in self.sections.items():
+            v = a[w]
+            if not np.all(np.isfinite(v)):
+                return None         # the section monitor started after the window (a case continued)
+            m = np.array([b.mean() for b in np.array_split(v, batches)])
+            hw = stats.t.ppf(0.975, batches - 1) * m.std(ddof=1) / math.sqrt(batches)
+            out[str(float(y))] = {"mean": float(v.mean()), "half_width_95": float(hw), "iterations": int(w.sum()),
+                             "batches": batches}
+        return out
 
     def window(self, last: int) -> np.ndarray:
         return self.iteration > self.iteration[-1] - last if len(self.iteration) else np.zeros(0, bool)
@@ -285,6 +310,46 @@ def extend(case: pathlib.Path, more: int) -> int:
     return s.iterations
 
 
+def new_window(out: pathlib.Path, more: int, say=print) -> int:
+    """Continue a finished ``vortexfiber cfd`` folder by ``more`` iterations in a new averaging
+    window: the exported mean is of these iterations only. The previous window's field, summary
+    and figures move to ``out/window-<n>``; the averaged fields of the latest solution are removed
+    so that ``fieldAverage<n+1>`` starts afresh. Returns the new iteration count."""
+    case = out / "case"
+    if not (_done(case, "export") and (out / "summary.json").exists()):
+        raise CFDError(f"{out}: --more needs a finished case (solved and exported); run it to the end first")
+    if more < 200:
+        raise CFDError(f"--more {more}: a new averaging window needs at least 200 iterations (convergence is "
+                       f"judged on the change over its last 100)")
+    meta_p = case / "vortexfiber-case.json"
+    meta = json.loads(meta_p.read_text())
+    s = CaseSettings(**meta["settings"])
+    start = latest_iteration(case)
+    if start != s.iterations:
+        raise CFDError(f"{case}: the latest solution is at iteration {start}, not at the case's end {s.iterations}")
+    arch = out / f"window-{s.window}"
+    arch.mkdir(exist_ok=False)
+    for f in ["field.npz", "summary.json", "summary.txt", *(p.name for p in out.glob("speed_*.png"))]:
+        shutil.move(out / f, arch / f)
+    s.iterations += more
+    s.average_last = more
+    s.window += 1
+    meta["settings"] = {**meta["settings"], "iterations": s.iterations, "average_last": s.average_last,
+                        "window": s.window}
+    nozzle = geometry.Nozzle(**meta["nozzle"])
+    read = list(case.glob(f"processor*/{start}")) or [case / str(start)]     # what the solver restarts from
+    for d in read:
+        for f in d.glob("*Mean"):
+            f.unlink()
+    (case / "system" / "monitors").write_text(vf_case.monitors(nozzle, start, s.window))
+    (case / "system" / "controlDict").write_text(vf_case.control(s))
+    meta_p.write_text(json.dumps(meta, indent=1) + "\n")
+    for stage in ("solve", "export"):
+        (case / f".done-{stage}").unlink(missing_ok=True)
+    say(f"cfd: window {s.window - 1} kept in {arch}; window {s.window}: iterations {start}..{s.iterations}")
+    return s.iterations
+
+
 def solve(case: pathlib.Path, nprocs: int, say=print, progress=None, extensions: int = 2,
           more: int = 300, initial_from: str | pathlib.Path | None = None) -> dict:
     """Run simpleFoam to the case's iteration count (from rest, or from ``initial_from``: see
@@ -388,4 +453,5 @@ def convergence(mon: Monitors, last: int = 100, since: float | None = None) -> d
             "tip_speed_m_s": mon.mean(mon.tip_speed, last), "plane_speed_m_s": mon.mean(mon.plane_speed, last),
             "tip_speed_std_m_s": float(np.nanstd(mon.tip_speed[mon.window(last)])),
             "flux_m3_s": {p: mon.mean(a, last) for p, a in mon.flux.items()},
+            "section_speeds_monitored_m_s": mon.section_intervals(since) if since is not None else None,
             "converged": bool(imb < 0.005 and dv < 0.01)}
