@@ -284,7 +284,8 @@ def _monitored_sections(sol: dict) -> str:
         return "monitored cross-sections: none over the whole averaged window (a case made before they existed)"
     first = next(iter(iv.values()))
     return (f"monitored cross-section means of |U| over the {first['iterations']} averaged iterations (95 % interval "
-            f"from {first.get('batches', 5)} batch means): " + ", ".join(f"{float(k):+.1f}: {v['mean']:.1f} +- {v['half_width_95']:.1f}" for k, v in iv.items()))
+            f"from {first['batches']} batch means): "
+            + ", ".join(f"{float(k):+.1f}: {v['mean']:.1f} +- {v['half_width_95']:.1f}" for k, v in iv.items()))
 
 
 def summary_text(s: dict) -> str:

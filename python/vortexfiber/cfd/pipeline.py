@@ -132,7 +132,7 @@ class Monitors:
     tip_speed: np.ndarray       # volume average of |U| over the 1 mm above the spindle inlet face
     plane_speed: np.ndarray     # area average of |U| on the plane 0.5 mm above it
     flux: dict[str, np.ndarray] = field(default_factory=dict)   # m^3/s out of the domain (phi sums)
-    sections: dict[float, np.ndarray] = field(default_factory=dict)  # y (mm): area average of |U| (cases since 0.9)
+    sections: dict[float, np.ndarray] = field(default_factory=dict)  # y (mm): area average of |U| on the section
 
     @classmethod
     def read(cls, case: pathlib.Path) -> "Monitors":
@@ -156,10 +156,11 @@ class Monitors:
                    {y: col(a) for y, a in secs.items() if len(a)})
 
     def section_intervals(self, since: float, batches: int = 5) -> dict[str, dict] | None:
-        """Per cross-section (key: y in mm as text, as it reads back from JSON): the mean of the monitored area average of |U| over the iterations
-        after ``since`` and the half-width of its 95 % interval from ``batches`` consecutive batch
-        means (Student t), the spread an averaging window of that length leaves on a section mean.
-        None for cases without section monitors or with fewer than 2 iterations per batch."""
+        """Per cross-section (key: y in mm as text, as JSON reads it back): the mean of the
+        monitored area average of |U| over the iterations after ``since`` and the half-width of
+        its 95 % interval from ``batches`` consecutive batch means (Student t), the spread an
+        averaging window of that length leaves on a section mean. None for cases without section
+        monitors over the whole window or with fewer than 2 iterations per batch."""
         from scipy import stats
 
         w = self.iteration > since
