@@ -71,16 +71,22 @@ void WallPass::rod_passes(WallEngine &e, const std::vector<HandledRod> &list)
   const int nlocal = atoms.nlocal;
 
   double **dbuf = atoms.a.change;
-  int nmoved = 0;    // beads changed by rod impacts in the first round, on this rank
+  int nmoved = 0;        // beads changed by rod impacts in the first round, on this rank
+  bool stale = false;    // a pass changed beads: their ghosts are to be refreshed
   for (int pass = 0; pass < 4; pass++) {
     // no rod impact anywhere in the first round: the second would find none either
     if (pass == 2 && e.max_all(nmoved) == 0) break;
-    if (pass > 0) e.forward();    // pass 0: the ghosts are current from above
+    if (stale) e.forward();    // else the ghosts are current from above
     if (atoms.nall > 0) memset(&dbuf[0][0], 0, sizeof(double) * ROD_CHANGE_ROW * atoms.nall);
     // second round: only rods a first-round impact changed (the others would repeat it); in
     // pass 0 no bead has changed since the list: a near rod's rod_far stays false
+    int touched = 0;
     for (const auto &rod : list)
-      if (rod_in_pass(rod, pass, atoms.rodmoved)) rod_one(rod, pass > 0 || !rod.near);
+      if (rod_in_pass(rod, pass, atoms.rodmoved)) touched |= rod_one(rod, pass > 0 || !rod.near);
+    // no rod touched on any rank: no change to sum and none to pass on (one reduction instead
+    // of the reverse and the next forward communication)
+    stale = e.max_all(touched) != 0;
+    if (!stale) continue;
     e.reverse();
     for (int i = 0; i < nlocal; i++) {
       double p0[3], tau;
