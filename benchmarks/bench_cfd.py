@@ -4,7 +4,7 @@
    memory, characteristic speed, area-weighted mean speed on the cross-sections y = +0.5 ... -3.5 mm
    (seed Fig. 10) and the deviation of each mesh from the finest one given); with ``--on-mesh``
    the sections are averaged on each CFD mesh itself (computed from ``case/VTK`` for folders
-   exported before that existed).
+   exported before that existed); then the walls' y+ of the folders that have it.
 2. ``--conditions DIR...``: one row per condition (geometry, cost, characteristic speeds, suction,
    counterflow, Mach number).
    With ``--windows`` (folders continued with ``cfd --more``): the sections per averaging window,
@@ -84,6 +84,17 @@ def study(dirs: list[str], on_mesh: bool = False) -> None:
               f"{'-' if mem is None else f'{mem:.0f}'} | {s['characteristic_speed_m_s']['monitor_tip_zone']:.1f} | "
               f"{s['characteristic_speed_m_s']['grid_tip_zone']:.1f} | "
               + " | ".join(f"{sec[y]:.1f}" for y in ref) + f" | {dev:.1%} |")
+    with_y_plus = [(d, s) for d, s, _ in rows if s.get("wall_y_plus")]
+    if with_y_plus:
+        print("\nwall y+ at the last iteration (the wall function's own; area-weighted 5/50/95 % quantiles, and the "
+              "share of the area below 11.53, where the standard wall function turns laminar)")
+        print("| run | wall function | housing y+ | housing below 11.53 | spindle y+ | spindle below 11.53 |")
+        print("|---|---|---|---:|---|---:|")
+        for d, s in with_y_plus:
+            h, sp = s["wall_y_plus"]["housing"], s["wall_y_plus"]["spindle"]
+            print(f"| {Path(d).name} | {s.get('wall_function', 'standard')} | "
+                  f"{h['p05']:.1f} / {h['p50']:.1f} / {h['p95']:.1f} | {h['area_below_11.53']:.0%} | "
+                  f"{sp['p05']:.1f} / {sp['p50']:.1f} / {sp['p95']:.1f} | {sp['area_below_11.53']:.0%} |")
 
 
 def _windows(d: str) -> list[dict]:

@@ -85,6 +85,49 @@ def test_wall_band_covers_the_chamber_and_cone_walls(tmp_path):
         vf_case.CaseSettings(mesh="coarse", wall_band_level=2)
 
 
+def test_wall_function_and_y_plus_monitor(tmp_path):
+    nz = geometry.condition("B")
+    std = vf_case.write_case(nz, tmp_path / "std", vf_case.CaseSettings(mesh="coarse"), "B")    # the default
+    spa = vf_case.write_case(nz, tmp_path / "spa", vf_case.CaseSettings(mesh="coarse", wall_function="spalding"), "B")
+    wall = '"(housing|spindle)" {{ type {}; value uniform 0; }}'
+    assert wall.format("nutkWallFunction") in (std / "0.orig" / "nut").read_text()
+    assert wall.format("nutUSpaldingWallFunction") in (spa / "0.orig" / "nut").read_text()
+    for c in (std, spa):     # k and epsilon keep their wall functions; y+ is written with the fields
+        assert "kqRWallFunction" in (c / "0.orig" / "k").read_text()
+        assert "epsilonWallFunction" in (c / "0.orig" / "epsilon").read_text()
+        assert "yPlus { type yPlus;" in (c / "system" / "monitors").read_text()
+    with pytest.raises(ValueError, match="unknown wall_function 'lowRe'"):
+        vf_case.CaseSettings(mesh="coarse", wall_function="lowRe")
+
+
+def test_y_plus_statistics_weight_by_area():
+    # a unit square and a triangle of area 0.5 (rows of point indices)
+    pts = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1]], float)
+    assert export.face_areas(pts, np.array([[0, 1, 2, 3]])) == pytest.approx([1.0])
+    assert export.face_areas(pts, np.array([[0, 1, 4]])) == pytest.approx([0.5])
+    # three faces: y+ 2 on 10 % of the area, 20 on 30 %, 50 on 60 %
+    s = export.y_plus_stats(np.array([50.0, 2.0, 20.0]), np.array([6.0, 1.0, 3.0]))
+    assert s["faces"] == 3 and s["area_mm2"] == pytest.approx(10e6)
+    assert s["mean"] == pytest.approx(0.1 * 2 + 0.3 * 20 + 0.6 * 50)
+    assert (s["p05"], s["p50"], s["p95"], s["max"]) == (2.0, 50.0, 50.0, 50.0)
+    assert s["area_below_5"] == pytest.approx(0.1) and s["area_below_11.53"] == pytest.approx(0.1)
+    assert s["area_below_30"] == pytest.approx(0.4)
+
+
+def test_polydata_of_a_wall_patch_is_read(tmp_path):
+    # the layout foamToVTK -legacy -ascii writes for a patch: time as field data, then the faces
+    f = tmp_path / "housing_300.vtk"
+    f.write_text("# vtk DataFile Version 2.0\nhousing\nASCII\nDATASET POLYDATA\nFIELD FieldData 1\n"
+                 "TimeValue 1 1 float\n300\nPOINTS 5 float\n0 0 0 1 0 0 1 1 0\n0 1 0 0 0 1\n"
+                 "POLYGONS 2 9\n4 0 1 2 3\n3 0 1 4\nCELL_DATA 2\nFIELD attributes 1\nyPlus 1 2 float\n12.5 3\n")
+    pts, faces, cell = export.read_polydata(f)
+    assert pts.shape == (5, 3) and [list(x) for x in faces] == [[0, 1, 2, 3], [0, 1, 4]]
+    assert list(cell) == ["yPlus"] and list(cell["yPlus"]) == [12.5, 3.0]
+    f.write_text(f.read_text().replace("CELL_DATA", "LINES 1 3\n2 0 1\nCELL_DATA"))
+    with pytest.raises(cfd.CFDError, match="unexpected 'LINES'"):
+        export.read_polydata(f)
+
+
 def test_missing_openfoam_says_how_to_install(monkeypatch, capsys):
     monkeypatch.setenv("PATH", "/nonexistent")
     with pytest.raises(cfd.OpenFOAMMissing, match=r"apt-get update && apt-get install -y openfoam"):
@@ -226,6 +269,13 @@ def test_new_window_continues_a_finished_case(tmp_path):
     with pytest.raises(cfd.CFDError, match="latest solution is at iteration 250, not at the case's end 300"):
         pipeline.new_window(out2, 250)
     assert (out2 / "field.npz").exists() and not (out2 / "window-1").exists()     # nothing moved
+
+
+def test_resume_with_another_wall_function_is_refused(tmp_path, monkeypatch):
+    monkeypatch.setattr(foam, "project_dir", lambda: tmp_path)
+    out = _finished_folder(tmp_path / "std")         # made with the standard wall function
+    with pytest.raises(cfd.CFDError, match="holds a different case .*wall function"):
+        cfd.run("B", "coarse", 2, out, iterations=300, say=lambda *a: None, wall_function="spalding")
 
 
 def test_more_needs_a_case_to_continue(tmp_path, monkeypatch):
@@ -425,6 +475,15 @@ def test_coarse_case_end_to_end(coarse):
         assert abs(ms[y] - gs[y]) < 0.15 * gs[y], (y, ms[y], gs[y])
     for png in s["figures"]:
         assert pathlib.Path(png).stat().st_size > 10000
+    # y+ of the wall cells: the mesh's wall patches carry the nozzle's wall area (within 1 %)
+    yp, parts = s["wall_y_plus"], B.surfaces()
+    for patch in vf_case.WALLS:
+        tri = np.asarray(parts[patch])
+        stl_area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
+        assert yp[patch]["area_mm2"] == pytest.approx(stl_area, rel=0.01), patch
+        assert 0 < yp[patch]["p05"] <= yp[patch]["p50"] <= yp[patch]["p95"] <= yp[patch]["max"]
+    assert yp["walls"]["faces"] == yp["housing"]["faces"] + yp["spindle"]["faces"]
+    assert "wall y+ at the last iteration" in (out / "summary.txt").read_text()
     # resumable: a second call reuses every stage
     again = cfd.run("B", "coarse", 2, out, iterations=300, spacing=2e-4, say=lambda *a: None, progress=False,
                     extensions=0, require_converged=False, wall_band_level=0)

@@ -122,6 +122,11 @@ def test_cfd_refinement_levels_reach_the_run(monkeypatch, capsys):
     assert cli.main(["cfd", "--mesh", "fine", "--more", "300", "--out", "x", "--quiet"]) == 0 and seen["more"] == 300
     line = cli_error(capsys, ["cfd", "--more", "0"])
     assert "--more" in line and "0" in line
+    assert seen["wall_function"] == "standard"
+    assert cli.main(["cfd", "--wall-function", "spalding", "--out", "x", "--quiet"]) == 0
+    assert seen["wall_function"] == "spalding"
+    line = cli_error(capsys, ["cfd", "--wall-function", "lowRe"])
+    assert "--wall-function" in line and "lowRe" in line
 
 
 def test_force_removes_the_older_run(tmp_path):

@@ -180,6 +180,9 @@ def main(argv: list[str] | None = None) -> int:
     p_cfd.add_argument("--wall-band-level", type=int, default=3, choices=[0, 3, 4],
                        help="refinement level of a 0.15 mm band along the twist chamber's and the cone's walls "
                             "(default 3, as the shipped field; 0: no band, the earlier meshes; docs/cfd.md)")
+    p_cfd.add_argument("--wall-function", default="standard", choices=["standard", "spalding"],
+                       help="the wall law for nut: standard (nutkWallFunction, laminar below y+ = 11, log law "
+                            "above) or spalding (nutUSpaldingWallFunction, one law for every y+; docs/cfd.md)")
     p_cfd.add_argument("--initial-from", default=None, metavar="DIR",
                        help="start from the solution of a finished 'cfd' folder of the same nozzle on another mesh "
                             "(mapFields), e.g. the fine mesh from the medium one")
@@ -308,7 +311,8 @@ def _command(args: argparse.Namespace, sub_parser: argparse.ArgumentParser | Non
             cfd.run(args.condition, args.mesh, args.np, args.out or f"cfd-{args.condition}",
                     jet_speed=args.jet_speed or cfd.DEFAULT_JET_SPEED, iterations=args.iterations,
                     initial_from=args.initial_from, average_last=args.average_last, progress=_progress(args),
-                    jet_exit_level=args.jet_exit_level, wall_band_level=args.wall_band_level, more=args.more)
+                    jet_exit_level=args.jet_exit_level, wall_band_level=args.wall_band_level, more=args.more,
+                    wall_function=args.wall_function)
         except cfd.OpenFOAMMissing as e:
             print(f"vortexfiber cfd: {e}", file=sys.stderr)
             return 3

@@ -175,7 +175,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         nozzle: geometry.Nozzle | None = None, say=print, progress=None, extensions: int = 2,
         require_converged: bool = True, initial_from: str | pathlib.Path | None = None,
         average_last: int | None = None, jet_exit_level: int = 3, wall_band_level: int = 3,
-        more: int | None = None) -> dict:
+        more: int | None = None, wall_function: str = "standard") -> dict:
     """Mesh, solve and export one condition in ``out`` (resumable: run again after an interruption).
     Writes ``out/field.npz`` (compact grid), ``out/summary.json``, ``summary.txt`` and the figures.
     ``average_last``: iterations averaged into the exported mean field (default per mesh).
@@ -184,6 +184,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     ``jet_exit_level``: 4 or 5 refines the jets' exits beyond the mesh level (CaseSettings).
     ``wall_band_level``: the level of a band along the chamber and cone walls (default 3, as the
     shipped field; 4 finer; 0: none, the earlier mesh family).
+    ``wall_function``: the wall law for nut, ``standard`` or ``spalding`` (CaseSettings).
     ``more``: continue the finished case in ``out`` by that many iterations in a new averaging
     window (:func:`pipeline.new_window`; the previous window's results move to ``out/window-<n>``);
     a window left unfinished by an interruption is resumed instead.
@@ -196,16 +197,17 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     case = out / "case"
     meta_p = case / "vortexfiber-case.json"
     s = CaseSettings(mesh=mesh, jet_speed=jet_speed, iterations=iterations, nprocs=nprocs, average_last=average_last,
-                     jet_exit_level=jet_exit_level, wall_band_level=wall_band_level)
+                     jet_exit_level=jet_exit_level, wall_band_level=wall_band_level, wall_function=wall_function)
     if meta_p.exists():
         old = json.loads(meta_p.read_text())
         same = (old["nozzle"] == asdict(nozzle) and old["settings"]["mesh"] == mesh
                 and old["settings"]["jet_speed"] == jet_speed and old["settings"]["nprocs"] == nprocs
                 and old["settings"].get("jet_exit_level", 3) == jet_exit_level
-                and old["settings"].get("wall_band_level", 0) == wall_band_level)
+                and old["settings"].get("wall_band_level", 0) == wall_band_level
+                and old["settings"].get("wall_function", "standard") == wall_function)
         if not same:
             raise CFDError(f"{case} holds a different case (condition, mesh, jet speed, jet exit level, wall band "
-                           f"level or ranks); "
+                           f"level, wall function or ranks); "
                            f"choose another --out or delete it")
         if more is not None and (case / ".done-export").exists() and (out / "summary.json").exists():
             pipeline.new_window(out, more, say)
@@ -222,7 +224,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     if not field_p.exists() or not (case / ".done-export").exists():
         g, ex = export.export(case, nozzle, nprocs, spacing, say)
         summ_meta = {"condition": condition, "mesh": mesh, "jet_exit_level": jet_exit_level,
-                     "wall_band_level": wall_band_level,
+                     "wall_band_level": wall_band_level, "wall_function": wall_function,
                      "jet_speed_m_s": jet_speed, "cells": m["cells"],
                      "iterations": sol["iterations"], "kind": "CFD (OpenFOAM simpleFoam, realizableKE)",
                      "tip_speed_m_s": sol["tip_speed_m_s"], "flux_m3_s": sol["flux_m3_s"],
@@ -235,7 +237,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
     flux = sol["flux_m3_s"]
     summary = {
         "condition": condition, "mesh": mesh, "jet_exit_level": jet_exit_level, "wall_band_level": wall_band_level,
-        "nprocs": nprocs, "window": pipeline.settings_of(case).window,
+        "wall_function": wall_function, "nprocs": nprocs, "window": pipeline.settings_of(case).window,
         "jet_speed_m_s": jet_speed, "initial_from": None if initial_from is None else str(initial_from),
         "mesh_info": m, "solve": sol, "export": ex,
         "characteristic_speed_m_s": {"monitor_tip_zone": sol["tip_speed_m_s"], "monitor_plane": sol["plane_speed_m_s"],
@@ -244,7 +246,7 @@ def run(condition: str = "B", mesh: str = "medium", nprocs: int = 2, out: str | 
         # the same on the mesh itself (exports before this was added: None)
         "mesh_section_speeds_m_s": ({float(k): v for k, v in ex["mesh_section_speeds_m_s"].items()}
                                     if ex.get("mesh_section_speeds_m_s") else None),
-        "flow": flow_checks(g, nozzle, flux), "mach": mach(g),
+        "flow": flow_checks(g, nozzle, flux), "mach": mach(g), "wall_y_plus": ex.get("wall_y_plus"),
         "jet_total_pressure_gauge_Pa": _jet_pressure(case, jet_speed),
         "field": str(field_p), "field_mb": field_p.stat().st_size / 1e6,
         "wall_time_s": time.perf_counter() - t0,
@@ -288,6 +290,14 @@ def _monitored_sections(sol: dict) -> str:
             + ", ".join(f"{float(k):+.1f}: {v['mean']:.1f} +- {v['half_width_95']:.1f}" for k, v in iv.items()))
 
 
+def _y_plus_line(yp: dict | None) -> str:
+    if not yp:
+        return "wall y+: not computed (a case made before the yPlus function object)"
+    return ("wall y+ at the last iteration (area-weighted 5/50/95 % quantiles; share of the area below 11.53, where "
+            "the standard wall function turns laminar): " + "; ".join(
+                f"{p} {v['p05']:.1f}/{v['p50']:.1f}/{v['p95']:.1f}, {v['area_below_11.53']:.0%}" for p, v in yp.items()))
+
+
 def summary_text(s: dict) -> str:
     sol, f, ma = s["solve"], s["flow"], s["mach"]
     cs = s["characteristic_speed_m_s"]
@@ -295,6 +305,7 @@ def summary_text(s: dict) -> str:
         f"vortexfiber cfd: condition {s['condition']}, {s['mesh']} mesh ({s['mesh_info']['cells']} cells"
         + (f", jet exits at level {s['jet_exit_level']}" if s.get("jet_exit_level", 3) > 3 else "")
         + (f", wall band at level {s['wall_band_level']}" if s.get("wall_band_level", 0) else "")
+        + (f", {s['wall_function']} wall function" if s.get("wall_function", "standard") != "standard" else "")
         + f"), {s['nprocs']} ranks, jets {s['jet_speed_m_s']:.0f} m/s",
         f"converged by the monitors: {'yes' if sol['converged'] else 'NO'} after {sol['iterations']} iterations, "
         f"averaged from {sol['averaged_from']:.0f}" + (f" (window {s['window']})" if s.get("window", 1) > 1 else "")
@@ -316,6 +327,7 @@ def summary_text(s: dict) -> str:
         f"Mach number (incompressible field, air 293 K): max {ma['max']:.2f}; Ma > 0.3 in "
         f"{ma['fluid_volume_fraction_above_0.3']:.1%} of the fluid ({ma['volume_above_0.3_mm3']:.1f} mm^3)"
         + _where(ma['where_above_0.3']),
+        _y_plus_line(s.get("wall_y_plus")),
         f"jet supply: {s['jet_speed_m_s']:.0f} m/s, total pressure {s['jet_total_pressure_gauge_Pa'] / 1e6:.3f} MPa gauge "
         "(incompressible estimate)",
         f"field grid: {s['field']} ({s['field_mb']:.1f} MB); figures: {', '.join(s['figures'])}",

@@ -27,6 +27,9 @@ PARTS = ("housing", "spindle", "inlet", "jet_inlet", "vortex_outlet", "yarn_outl
 OPEN = ("inlet", "vortex_outlet", "yarn_outlet")
 SECTIONS_MM = (0.5, -0.5, -1.5, -2.5, -3.5)   # cross-sections of the mesh study (seed Fig. 10)
 WALLS = ("housing", "spindle")
+# the wall law for nut: "standard" switches from the laminar to the log law at y+ = 11 (valid for
+# y+ > 30 or y+ ~ 1); "spalding" is one law through the sublayer, the buffer and the log layer
+WALL_FUNCTIONS = {"standard": "nutkWallFunction", "spalding": "nutUSpaldingWallFunction"}
 
 # background cell size (mm) per mesh level; the refinement levels on top are the same for all
 # of them, so the cell size halves at each of them everywhere (a consistent mesh family, seed
@@ -74,6 +77,7 @@ class CaseSettings:
     jet_exit_level: int = 3                  # refinement level of the jets' exits (3: as the jets)
     wall_band_level: int = 3                 # level of a band along the chamber and cone walls (0: none)
     window: int = 1                          # averaging window: the n-th of a case continued (pipeline.new_window)
+    wall_function: str = "standard"          # nut at the walls: a key of WALL_FUNCTIONS
 
     def __post_init__(self) -> None:
         if self.mesh not in MESH_LEVELS:
@@ -93,6 +97,8 @@ class CaseSettings:
             raise ValueError(f"jet_exit_level must be 3 (the jets' own level), 4 or 5, got {self.jet_exit_level}")
         if self.wall_band_level not in (0, 3, 4):
             raise ValueError(f"wall_band_level must be 0 (no band), 3 or 4, got {self.wall_band_level}")
+        if self.wall_function not in WALL_FUNCTIONS:
+            raise ValueError(f"unknown wall_function {self.wall_function!r}: choose one of {', '.join(WALL_FUNCTIONS)}")
         if self.window < 1:
             raise ValueError(f"window must be >= 1, got {self.window}")
 
@@ -373,6 +379,7 @@ axisProbes
     probeLocations ( {probes} );
 }}
 {sections}
+yPlus {{ type yPlus; libs ("libfieldFunctionObjects.so"); writeControl writeTime; log false; }}
 fieldAverage{window}
 {{
     type fieldAverage; libs ("libfieldFunctionObjects.so"); timeStart {average_from}; restartOnRestart false;
@@ -481,7 +488,7 @@ internalField uniform 0;
 boundaryField
 {{
     "(jet_inlet|{op})" {{ type calculated; value uniform 0; }}
-    "({wl})" {{ type nutkWallFunction; value uniform 0; }}
+    "({wl})" {{ type {WALL_FUNCTIONS[s.wall_function]}; value uniform 0; }}
 }}
 """,
     }

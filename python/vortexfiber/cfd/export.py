@@ -25,7 +25,7 @@ from ..field import AIR_DENSITY, AIR_VISCOSITY
 from ..field.grid import Grid
 from ..field.sources import _SPLIT, Source, resample
 from . import foam
-from .case import CFDError, MM
+from .case import CFDError, MM, WALLS
 
 FIELDS = "(U UMean k kMean epsilon epsilonMean p pMean)"
 
@@ -51,6 +51,97 @@ def to_vtk(case: pathlib.Path, nprocs: int) -> pathlib.Path:
         raise CFDError(f"foamToVTK wrote no internal.vtu in {case / 'VTK'}; last lines:\n"
                        f"{foam.tail(case / 'log.foamToVTK')}")
     return vtus[-1]
+
+
+YPLUS_LAM = 11.53   # where nutkWallFunction turns from the laminar to the log law (kappa 0.41, E 9.8)
+
+
+def face_areas(points: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Areas of planar polygons with the same number of corners (rows of point indices)."""
+    p = points[faces]
+    cross = np.zeros((len(faces), 3))
+    for i in range(1, faces.shape[1] - 1):
+        cross += np.cross(p[:, i] - p[:, 0], p[:, i + 1] - p[:, 0])
+    return 0.5 * np.linalg.norm(cross, axis=1)
+
+
+def y_plus_stats(yp: np.ndarray, area: np.ndarray) -> dict:
+    """Area-weighted statistics of the wall cells' y+."""
+    o = np.argsort(yp)
+    yp, area = yp[o], area[o]
+    cum = np.cumsum(area) / area.sum()
+    q = {f"p{int(f * 100):02d}": float(yp[min(np.searchsorted(cum, f), len(yp) - 1)]) for f in (0.05, 0.5, 0.95)}
+    below = {f"area_below_{b:g}": float(area[yp < b].sum() / area.sum()) for b in (5.0, YPLUS_LAM, 30.0)}
+    return {"faces": int(len(yp)), "area_mm2": float(area.sum() * 1e6), "mean": float(np.sum(yp * area) / area.sum()),
+            "max": float(yp[-1]), **q, **below}
+
+
+def read_polydata(path: pathlib.Path) -> tuple[np.ndarray, list[np.ndarray], dict[str, np.ndarray]]:
+    """An ASCII legacy VTK POLYDATA file (foamToVTK -legacy -ascii; meshio reads no POLYDATA):
+    the points, the polygons (rows of point indices) and the cell arrays."""
+    tok = path.read_text().split()
+    i = tok.index("POLYDATA") + 1
+    pts, conn, cell, in_cells = None, None, {}, False
+    while i < len(tok):
+        key = tok[i]
+        if key == "POINTS":
+            n = int(tok[i + 1])
+            pts = np.array(tok[i + 3:i + 3 + 3 * n], float).reshape(n, 3)
+            i += 3 + 3 * n
+        elif key == "POLYGONS":
+            size = int(tok[i + 2])
+            conn = np.array(tok[i + 3:i + 3 + size], np.int64)
+            i += 3 + size
+        elif key == "CELL_DATA":
+            in_cells = True
+            i += 2
+        elif key == "FIELD":
+            i, m = i + 3, int(tok[i + 2])
+            for _ in range(m):
+                name, nval = tok[i], int(tok[i + 1]) * int(tok[i + 2])
+                if in_cells:
+                    cell[name] = np.array(tok[i + 4:i + 4 + nval], float)
+                i += 4 + nval
+        else:
+            raise CFDError(f"{path}: unexpected {key!r} in a POLYDATA file")
+    if pts is None or conn is None:
+        raise CFDError(f"{path}: no POINTS or POLYGONS")
+    faces, j = [], 0
+    while j < len(conn):
+        faces.append(conn[j + 1:j + 1 + conn[j]])
+        j += 1 + conn[j]
+    return pts, faces, cell
+
+
+def wall_y_plus(case: pathlib.Path) -> dict | None:
+    """y+ of the wall cells at the latest iteration (the ``yPlus`` function object's field, after
+    reconstructPar), per wall patch and over all walls, weighted by face area. None when the case
+    wrote no yPlus (made before the function object was added)."""
+    times = [d for d in case.iterdir() if d.is_dir() and d.name.replace(".", "", 1).isdigit() and d.name != "0"]
+    if not times or not (max(times, key=lambda d: float(d.name)) / "yPlus").exists():
+        return None
+    out = case / "VTK-walls"
+    foam.run(case, "foamToVTK", ["-legacy", "-ascii", "-latestTime", "-no-internal", "-no-point-data", "-overwrite",
+                                 "-name", out.name, "-fields", "(yPlus)", "-patches", f"({' '.join(WALLS)})"],
+             log="log.foamToVTK.walls")
+    stats, all_y, all_a = {}, [], []
+    for patch in WALLS:
+        files = sorted(out.glob(f"{patch}/{patch}_*.vtk"), key=lambda f: float(f.stem.rsplit("_", 1)[1]))
+        if not files:
+            raise CFDError(f"foamToVTK wrote no {patch}/{patch}_<time>.vtk in {out}; last lines:\n"
+                           f"{foam.tail(case / 'log.foamToVTK.walls')}")
+        pts, faces, cell = read_polydata(files[-1])
+        if "yPlus" not in cell or len(cell["yPlus"]) != len(faces):
+            raise CFDError(f"{files[-1]}: no yPlus value per face (cell arrays: {', '.join(cell) or 'none'})")
+        area = np.zeros(len(faces))
+        for k in {len(f) for f in faces}:          # polygons grouped by their number of corners
+            sel = [n for n, f in enumerate(faces) if len(f) == k]
+            area[sel] = face_areas(pts, np.array([faces[n] for n in sel]))
+        stats[patch] = y_plus_stats(cell["yPlus"], area)
+        all_y.append(cell["yPlus"])
+        all_a.append(area)
+    stats["walls"] = y_plus_stats(np.concatenate(all_y), np.concatenate(all_a))
+    return stats
 
 
 def read_source(vtu: pathlib.Path) -> Source:
@@ -114,11 +205,13 @@ def export(case: pathlib.Path, nozzle: geometry.Nozzle, nprocs: int, spacing: fl
     from . import mesh_section_speeds
 
     sections = mesh_section_speeds(src)
+    t4 = time.perf_counter()
+    y_plus = wall_y_plus(case)
     info = {"vtu": str(vtu), "vtu_points": len(src.points), "tets": len(src.tets), "grid_shape": list(g.shape),
             "spacing": spacing, "sampling": sampling, "fluid_points": int(g.mask.sum()),
-            "mesh_section_speeds_m_s": sections,
+            "mesh_section_speeds_m_s": sections, "wall_y_plus": y_plus,
             "seconds": {"reconstruct_foamToVTK": t1 - t0, "read_vtu": t2 - t1, "resample": t3 - t2,
-                        "mesh_sections": time.perf_counter() - t3}}
+                        "mesh_sections": t4 - t3, "wall_y_plus": time.perf_counter() - t4}}
     say(f"export: {len(src.points)} mesh points -> grid {g.shape} at {spacing * 1e3:.2f} mm "
         f"({info['fluid_points']} fluid points) in {t3 - t0:.0f} s")
     return g, info
