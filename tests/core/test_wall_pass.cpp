@@ -16,6 +16,7 @@
 #include "vec3.h"
 #include "wall_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -125,9 +126,11 @@ struct Beads {
 // one rank: forward and reverse comm do nothing but count; reverse may add a ghost's changes
 struct Engine : WallEngine {
   int nforward = 0, nreverse = 0, nmax = 0;
-  std::vector<double> inject0;    // added into bead 0's changes at the first reverse
-  std::vector<double> inject1;    // into bead 1's
+  std::vector<double> inject0;    // added into bead 0's changes at the first reverse (another
+  std::vector<double> inject1;    // rank's rod impacts); into bead 1's
   double **change = nullptr;
+  // another rank has changes to send: its touch shows in the maximum over the ranks
+  int remote() const { return nreverse == 0 && change && (!inject0.empty() || !inject1.empty()); }
   void forward() override { nforward++; }
   void reverse() override
   {
@@ -140,7 +143,7 @@ struct Engine : WallEngine {
   int max_all(int n) override
   {
     nmax++;
-    return n;
+    return std::max(n, remote());
   }
   int npartner = 0;
   int partner(int i, int m) override
@@ -269,14 +272,15 @@ void test_rod_passes()
   };
   std::vector<HandledRod> list;
   {
-    // the rods near (cache off) without impacts: the first round only
+    // the rods near (cache off) without impacts: the first round only, and no touch anywhere:
+    // a reduction per pass instead of the reverse and the next forward communication
     Beads b(3);
     scene(b);
     WallPass p = make_pass(c, ws, motion, R, msg, b, false);
     p.begin_run(RAD);
     Engine e;
     p.rod_contacts(e, list);
-    CHECK(e.nforward == 2 && e.nreverse == 2 && e.nmax == 2);
+    CHECK(e.nforward == 1 && e.nreverse == 0 && e.nmax == 4);
     CHECK(b.rodmoved[0] == 0.0 && b.rodmoved[1] == 0.0 && b.rodmoved[2] == 0.0);
   }
   // the changes of the first pass: bead 0 touched by one rod, bead 1 by two
@@ -306,8 +310,9 @@ void test_rod_passes()
   double x2[3];
   copy3(b.x[2], x2);
   p.rod_contacts(e, list);
-  // both rounds ran: the first round changed beads
-  CHECK(e.nforward == 4 && e.nreverse == 4 && e.nmax == 2);
+  // both rounds ran: the other rank's touch in pass 0 is summed (one reverse) and passed on to
+  // pass 1 (one forward); no later pass touched, so none of them communicates
+  CHECK(e.nforward == 2 && e.nreverse == 1 && e.nmax == 6);
   CHECK(b.rodmoved[0] == 1.0 && b.rodmoved[1] == 1.0 && b.rodmoved[2] == 0.0);
   // one rod: the changes added once, the rest of the leg from the touch
   for (int k = 0; k < 3; k++) {
